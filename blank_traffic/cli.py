@@ -1,0 +1,64 @@
+"""The command line: ``blank-traffic simulate ...``.  Model errors become one line on
+stderr and exit status 2, never a traceback."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Callable, Sequence
+
+from blank_traffic.spec import HOLE, ModelError, orbit, parse, render
+
+Command = Callable[[argparse.Namespace], int]
+COMMANDS: dict[str, Command] = {}
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # type: ignore[override]
+        self.exit(2, f"blank-traffic: error: {message}\n")
+
+
+def space_time_diagram(config: str, a: str, v: str, steps: int, boundary: str) -> list[str]:
+    """One line per time step in the paper's notation (as in Fig. 2); on the line every
+    row is padded with holes to the widest one."""
+    states = orbit(parse(config, a), a, v, steps, boundary)
+    width = max(len(s) for s in states)
+    return [render(s + (HOLE,) * (width - len(s)), a) for s in states]
+
+
+def cmd_simulate(args: argparse.Namespace) -> int:
+    if args.config is None:
+        raise ModelError("simulate needs CONFIG, e.g. blank-traffic simulate '01..1.' --a 1/2")
+    for row in space_time_diagram(args.config, args.a, args.v, args.steps, args.boundary):
+        print(row)
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="blank-traffic", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    sim = sub.add_parser("simulate", help="print the space-time diagram of a configuration")
+    sim.add_argument("config", nargs="?", help="configuration in the paper's notation, e.g. 01..1.")
+    sim.add_argument("--a", required=True, help="acceleration, e.g. 1/2")
+    sim.add_argument("--v", default="1", help="maximal velocity (default 1)")
+    sim.add_argument("--steps", type=int, default=10, help="number of steps (default 10)")
+    sim.add_argument("--boundary", choices=["ring", "line"], default="ring")
+    sim.set_defaults(run=cmd_simulate)
+    for name, register in EXTENSIONS:
+        register(sub.add_parser(name, help=f"{name} (see --help)"))
+    return parser
+
+
+#: Further sub-commands: (name, function that fills its parser and sets ``run``).
+EXTENSIONS: list[tuple[str, Callable[[argparse.ArgumentParser], None]]] = []
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.run(args))
+    except ModelError as err:
+        print(f"blank-traffic: error: {err}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:
+        return 0

@@ -1,0 +1,1 @@
+"""blank_traffic.impl (see DESIGN.md)."""

@@ -1,0 +1,1 @@
+"""blank_traffic.proofs (see DESIGN.md)."""

@@ -1,0 +1,119 @@
+"""Sections 2-3: densities (e:den-fin), distances L(x, i, t), space and time average
+velocities, the critical densities gamma_1, gamma_2 and the fundamental diagram (e:00)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from fractions import Fraction
+from math import floor, gcd
+
+from .errors import ClaimViolation, ModelError
+from .jams import n_particles, w
+from .model import accelerate_unchecked, check_admissible, check_boundary, check_steps, shift
+from .notation import Config
+from .params import RationalLike, positive, to_fraction
+
+
+def density(x: Sequence[object], n: int | None = None, m: int | None = None) -> Fraction:
+    """(e:den-fin) rho(x[n, m]) = N_p(x[n, m]) / (m - n + 1); by default the whole tuple."""
+    config = tuple(to_fraction(xi, f"site {i}") for i, xi in enumerate(x))
+    lo = 0 if n is None else n
+    hi = len(config) - 1 if m is None else m
+    if hi < lo:
+        raise ModelError(f"segment x[{lo}, {hi}] is empty; the density needs n <= m")
+    return Fraction(n_particles(config, lo, hi), hi - lo + 1)
+
+
+def travel(
+    x: Sequence[object],
+    a: RationalLike,
+    v: RationalLike = 1,
+    steps: int = 1,
+    boundary: str = "ring",
+) -> tuple[int, ...]:
+    """L(x, i, t) for t = ``steps``: the distance each particle covers, in initial site order.
+
+    Each particle moves by the integer part of its own velocity ((e:maps), sigma), so its
+    distance is the sum of those parts along the orbit.
+    """
+    check_boundary(boundary)
+    check_steps(steps)
+    acc, vmax = positive(a, "a"), positive(v, "v")
+    state = check_admissible(x, vmax, boundary)
+    owner = {site: r for r, site in enumerate(i for i, xi in enumerate(state) if xi >= 0)}
+    covered = [0] * len(owner)
+    for _ in range(steps):
+        moved = {}
+        for site, rank in owner.items():
+            d = floor(state[site])
+            covered[rank] += d
+            moved[(site + d) % len(state) if boundary == "ring" else site + d] = rank
+        owner = moved
+        state = accelerate_unchecked(shift(state, boundary), acc, vmax, boundary)
+    return tuple(covered)
+
+
+def space_average_velocity(x: Sequence[object]) -> Fraction:
+    """V^space over the whole window or ring: the mean of [x_i] over the particles."""
+    config = tuple(to_fraction(xi, f"site {i}") for i, xi in enumerate(x))
+    moves = [floor(xi) for xi in config if xi >= 0]
+    if not moves:
+        raise ModelError("the configuration has no particles; V^space needs at least one")
+    return Fraction(sum(moves), len(moves))
+
+
+def time_average_velocity(x: Sequence[object], a: RationalLike, v: RationalLike = 1) -> Fraction:
+    """lim L(x, i, t)/t on a ring, exactly; checked equal for every particle (Lemma 2.2).
+
+    The orbit of a ring is eventually periodic: x(t0 + p) = x(t0).  Over one period the
+    particles advance r L sites in all, so particle i then stands where particle i + r
+    stood; after K = N / gcd(N, r) periods every particle has covered K r L / N sites.
+    """
+    acc, vmax = positive(a, "a"), positive(v, "v")
+    state = check_admissible(x, vmax, "ring")
+    count = sum(1 for xi in state if xi >= 0)
+    if count == 0:
+        raise ModelError("the ring has no particles; the time average velocity needs one")
+    seen: dict[Config, int] = {}
+    t = 0
+    while state not in seen:
+        seen[state] = t
+        state = accelerate_unchecked(shift(state, "ring"), acc, vmax, "ring")
+        t += 1
+    period = t - seen[state]
+    total = sum(travel(state, acc, vmax, period, "ring"))
+    if total % len(state):
+        raise ClaimViolation(f"over a period the particles covered {total}, not a multiple of L")
+    r = total // len(state)
+    periods = count // gcd(count, r) if r else 1
+    distances = set(travel(state, acc, vmax, periods * period, "ring"))
+    if len(distances) != 1:
+        raise ClaimViolation(f"Lemma 2.2: particles covered different distances {distances}")
+    return Fraction(distances.pop(), periods * period)
+
+
+def gamma1(a: RationalLike, v: RationalLike = 1) -> Fraction:
+    """Lemma 3.1: gamma_1 = (1 + w v)^{-1}, w = ceil(1/a)."""
+    return 1 / (1 + w(0, a) * positive(v, "v"))
+
+
+def gamma2(v: RationalLike = 1) -> Fraction:
+    """(ineq:vel-low): gamma_2 = (1 + v)^{-1}."""
+    return 1 / (1 + positive(v, "v"))
+
+
+def fundamental_diagram(
+    rho: RationalLike, a: RationalLike, v: RationalLike = 1
+) -> frozenset[Fraction]:
+    """(e:00) FD(rho) = min{v, (1/rho - 1)/w}, together with v where gamma_1 <= rho <= gamma_2.
+
+    The indicator term contributes v on [gamma_1, gamma_2] and nothing elsewhere (read
+    literally, 1_[..](rho) v would add the velocity 0 outside; docs/ERRATA.md, E8).
+    """
+    density_ = to_fraction(rho, "rho")
+    vmax = positive(v, "v")
+    if not 0 <= density_ <= 1:
+        raise ModelError(f"rho must lie in [0, 1], got {density_}")
+    lower = vmax if density_ == 0 else min(vmax, (1 / density_ - 1) / w(0, a))
+    upper = {vmax} if gamma1(a, vmax) <= density_ <= gamma2(vmax) else set()
+    return frozenset({lower, *upper})
