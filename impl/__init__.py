@@ -1,1 +1,36 @@
-"""blank_traffic.impl (see DESIGN.md)."""
+"""blank_traffic.impl: the fast exact engine, held equal to the spec (DESIGN.md).
+
+- ``step(x, a, v, boundary)``, ``run(x, a, v, steps, boundary)``: spec configurations in
+  and out (tuples of Fractions, hole -1), interchangeable with ``spec.step``.
+- ``Ring`` and ``Line``: particle-array states for long runs (``from_config``,
+  ``from_arrays``, ``run``, ``to_config``, ``travel``, ``space_average_velocity``,
+  ``n_jams``, ``Ring.time_average_velocity``).
+- ``batch_step(X, p, q, vq)``, ``batch_run``: T on a (B, L) array of B rings at once.
+
+Velocities are integers in units of 1/q (``Units``); inputs whose arithmetic could leave
+int64 are refused with a ModelError.  Kernels: compiled (numba) when available, numpy
+otherwise (``backend=`` "auto", "numba", "numpy"); both are tested against the spec.
+"""
+
+from .api import run, state, step, time_average_velocity
+from .backend import available, kernels
+from .batch import batch_run, batch_step, from_batch, to_batch
+from .state import Chain, Line, Ring
+from .units import Units
+
+__all__ = [
+    "Chain",
+    "Line",
+    "Ring",
+    "Units",
+    "available",
+    "batch_run",
+    "batch_step",
+    "from_batch",
+    "kernels",
+    "run",
+    "state",
+    "step",
+    "time_average_velocity",
+    "to_batch",
+]

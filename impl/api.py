@@ -1,0 +1,60 @@
+"""``step`` and ``run`` on spec configurations, so spec and impl are interchangeable."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from fractions import Fraction
+
+from blank_traffic.spec import Config, ModelError
+from blank_traffic.spec.model import check_boundary, check_steps
+from blank_traffic.spec.params import RationalLike
+
+from .state import Chain, Line, Ring
+
+
+def state(
+    x: Sequence[object],
+    a: RationalLike,
+    v: RationalLike = 1,
+    boundary: str = "ring",
+    backend: str = "auto",
+) -> Chain:
+    """The ``Ring`` or ``Line`` of a spec configuration."""
+    kind = Ring if check_boundary(boundary) == "ring" else Line
+    return kind.from_config(x, a, v, backend=backend)
+
+
+def run(
+    x: Sequence[object],
+    a: RationalLike,
+    v: RationalLike = 1,
+    steps: int = 1,
+    boundary: str = "ring",
+    *,
+    backend: str = "auto",
+) -> Config:
+    """T^steps x (e:maps): the final configuration of ``spec.orbit(x, a, v, steps, boundary)``."""
+    check_steps(steps)
+    return state(x, a, v, boundary, backend).run(steps).to_config()
+
+
+def step(
+    x: Sequence[object],
+    a: RationalLike,
+    v: RationalLike = 1,
+    boundary: str = "ring",
+    *,
+    backend: str = "auto",
+) -> Config:
+    """(e:maps) One application of T = A o sigma, as ``spec.step``."""
+    return run(x, a, v, 1, boundary, backend=backend)
+
+
+def time_average_velocity(
+    x: Sequence[object], a: RationalLike, v: RationalLike = 1, *, backend: str = "auto"
+) -> Fraction:
+    """lim L(x, i, t)/t on a ring (Lemma 2.2), as ``spec.time_average_velocity``."""
+    ring = Ring.from_config(x, a, v, backend=backend)
+    if not ring.n_particles:
+        raise ModelError("the ring has no particles; the time average velocity needs one")
+    return ring.time_average_velocity()

@@ -1,0 +1,115 @@
+"""The batch step: T = A o sigma (e:maps) at once on B rings of one length L.
+
+A batch is a (B, L) integer array in the site representation of Section 1: entry
+``X[b, i]`` is the velocity at site i of ring b times q, or -1 for a hole.  With
+a = p/q and v = vq/q, ``batch_step(X, p, q, vq)`` returns the (B, L) array of T applied
+to every row.  ``to_batch`` and ``from_batch`` convert spec configurations.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from fractions import Fraction
+
+import numpy as np
+from blank_traffic.spec import HOLE, Config, ModelError, NotAdmissible, positive
+from blank_traffic.spec.model import check_admissible, check_steps
+from blank_traffic.spec.params import RationalLike
+
+from .backend import kernels
+from .state import check_whole
+from .units import Units, check_gaps, denominator_lcm, make_units
+
+
+def batch_units(p: int, q: int, vq: int) -> Units:
+    """Units for a = p/q, v = vq/q given as whole numbers >= 1, refusing overflow."""
+    for value, name in ((p, "p"), (q, "q"), (vq, "vq")):
+        check_whole(value, name, least=1)
+    return make_units(Fraction(int(p), int(q)), Fraction(int(vq), int(q)), int(q))
+
+
+def batch_array(x: object) -> np.ndarray:
+    """``x`` as a C-contiguous (B, L) int64 array, or a ModelError."""
+    array = np.asarray(x)
+    if array.ndim != 2 or array.shape[1] == 0 or (array.size and array.dtype.kind not in "iu"):
+        raise ModelError(
+            f"X must be a (B, L) integer array with L >= 1, got shape "
+            f"{array.shape} of {array.dtype}"
+        )
+    return np.ascontiguousarray(array, dtype=np.int64)
+
+
+def check_batch(x: np.ndarray, units: Units, backend: str) -> None:
+    """(e:adm-pos) for every row: entries -1 or in [0, vq], and i + x_i < i_+ on the ring."""
+    r, s, code = (int(c) for c in kernels(backend).batch_violation(x, units.q, units.vq))
+    if code == 1:
+        raise NotAdmissible(
+            s,
+            f"in row {r}, entry {x[r, s]} is neither -1 (a hole) nor a "
+            f"velocity in [0, vq] = [0, {units.vq}]",
+        )
+    if code == 2:
+        raise NotAdmissible(
+            s,
+            f"in row {r}, velocity {Fraction(int(x[r, s]), units.q)} "
+            "reaches the next particle; an admissible velocity is < the "
+            "distance to it",
+        )
+
+
+def batch_run(
+    x: object,
+    p: int,
+    q: int,
+    vq: int,
+    steps: int = 1,
+    *,
+    check: bool = True,
+    backend: str = "auto",
+) -> np.ndarray:
+    """T^steps applied to every row of the (B, L) batch ``x`` (a ring of L sites each),
+    as a new (B, L) int64 array; a = p/q, v = vq/q, velocities in units of 1/q.
+
+    ``check=False`` skips the admissibility check (e:adm-pos) of the input, for searches
+    that only feed rows T produced; an inadmissible row then gives no defined result.
+    """
+    units = batch_units(p, q, vq)
+    check_steps(steps)
+    array = batch_array(x)
+    check_gaps(array.shape[1], units, "L")
+    if check:
+        check_batch(array, units, backend)
+    out = array.copy()
+    if steps and array.size:
+        m, k = units.magic()
+        kernels(backend).batch_run(array, units.p, units.q, units.vq, m, k, steps, out)
+    return out
+
+
+def batch_step(
+    x: object, p: int, q: int, vq: int, *, check: bool = True, backend: str = "auto"
+) -> np.ndarray:
+    """(e:maps) One application of T to every row of the (B, L) batch ``x``; a = p/q,
+    v = vq/q, entries velocities times q or -1 for a hole.  See ``batch_run``."""
+    return batch_run(x, p, q, vq, 1, check=check, backend=backend)
+
+
+def to_batch(
+    configs: Sequence[Sequence[object]], a: RationalLike, v: RationalLike = 1
+) -> tuple[np.ndarray, Units]:
+    """Spec ring configurations of one length as a batch and its units (q = lcm of the
+    denominators of a, v and every velocity), each checked admissible by the spec."""
+    acc, vmax = positive(a, "a"), positive(v, "v")
+    rows = [check_admissible(x, vmax, "ring") for x in configs]
+    if not rows or len({len(row) for row in rows}) != 1 or not len(rows[0]):
+        raise ModelError("configs must be one or more rings of one length L >= 1")
+    units = make_units(acc, vmax, denominator_lcm([acc, vmax, *(x for r in rows for x in r)]))
+    array = np.array(
+        [[-1 if x == HOLE else int(x * units.q) for x in row] for row in rows], np.int64
+    )
+    return array, units
+
+
+def from_batch(x: np.ndarray, q: int) -> list[Config]:
+    """The rows of a batch as spec configurations (velocity entry / q, hole -1)."""
+    return [tuple(HOLE if e < 0 else Fraction(e, q) for e in row) for row in x.tolist()]

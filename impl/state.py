@@ -1,0 +1,327 @@
+"""``Ring`` and ``Line``: particle-array states for long runs of T = A o sigma (e:maps).
+
+A state keeps the particles in their initial site order: ``positions`` (int64, sorted,
+unwrapped on a ring, so ``positions - initial positions`` is the distance L(x, i, t)
+each one covered) and ``velocities`` (int64, in units of 1/q, see ``units``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from fractions import Fraction
+from math import gcd
+from typing import TypeVar
+
+import numpy as np
+from blank_traffic.spec import HOLE, Config, ModelError, NotAdmissible, positive
+from blank_traffic.spec.model import check_admissible, check_steps
+from blank_traffic.spec.params import RationalLike
+
+from .backend import Kernels, kernels
+from .units import INT64_MAX, Units, check_gaps, check_travel, units_for
+
+S = TypeVar("S", bound="Chain")
+
+_NONE = np.empty(0, np.int64)
+
+
+def int64_array(values: object, name: str) -> np.ndarray:
+    """``values`` as a fresh 1-D int64 array, or a ModelError naming ``name``."""
+    try:
+        array = np.array(values)
+    except (OverflowError, ValueError) as err:
+        raise ModelError(f"{name}: cannot read as integers ({err}); pass a 1-D int array") from None
+    if array.ndim != 1 or (array.size and array.dtype.kind not in "iu"):
+        raise ModelError(
+            f"{name} must be a 1-D array of integers, got shape {array.shape} of {array.dtype}"
+        )
+    if array.dtype.kind == "u" and array.size and int(array.max()) > INT64_MAX:
+        raise ModelError(f"{name}: an entry exceeds the int64 limit 2^63 - 1")
+    return array.astype(np.int64)
+
+
+class Chain:
+    """What ``Ring`` and ``Line`` share; build one with ``from_config`` or ``from_arrays``."""
+
+    boundary = "ring"
+
+    def __init__(
+        self,
+        positions: np.ndarray,
+        velocities: np.ndarray,
+        length: int,
+        units: Units,
+        backend: str = "auto",
+    ) -> None:
+        """Trusted, already validated arrays (use ``from_config`` or ``from_arrays``)."""
+        self.positions = positions
+        self.velocities = velocities
+        self.initial_positions = positions.copy()
+        self.length = length
+        self.units = units
+        self.time = 0
+        self.backend = backend
+        self._moved: list[np.ndarray] = []
+        self._jams: list[np.ndarray] = []
+        if self.ring:
+            check_gaps(length, units)
+
+    @property
+    def ring(self) -> bool:
+        return self.boundary == "ring"
+
+    @property
+    def kernels(self) -> Kernels:
+        return kernels(self.backend)
+
+    @property
+    def n_particles(self) -> int:
+        return len(self.positions)
+
+    @classmethod
+    def from_config(
+        cls: type[S],
+        x: Sequence[object],
+        a: RationalLike,
+        v: RationalLike = 1,
+        *,
+        backend: str = "auto",
+    ) -> S:
+        """The state of a spec configuration (tuple of Fractions, hole = -1), checked
+        admissible (e:adm-pos) by the spec itself."""
+        acc, vmax = positive(a, "a"), positive(v, "v")
+        config = check_admissible(x, vmax, cls.boundary)
+        sites = [i for i, xi in enumerate(config) if xi >= 0]
+        units = units_for(acc, vmax, (config[i] for i in sites))
+        velocities = [int(config[i] * units.q) for i in sites]
+        return cls(
+            np.array(sites, np.int64),
+            np.array(velocities, np.int64),
+            len(config),
+            units,
+            backend,
+        )
+
+    @classmethod
+    def from_arrays(
+        cls: type[S],
+        positions: object,
+        velocities: object,
+        length: int,
+        a: RationalLike,
+        v: RationalLike = 1,
+        scale: int = 1,
+        *,
+        backend: str = "auto",
+    ) -> S:
+        """The state with particles at the sorted integer ``positions`` (sites in
+        0..length-1), particle i with velocity ``velocities[i] / scale``; checked
+        admissible (e:adm-pos), with the spec's messages."""
+        acc, vmax = positive(a, "a"), positive(v, "v")
+        pos = int64_array(positions, "positions")
+        vel = int64_array(velocities, "velocities")
+        if check_whole(length, "length") > 2**62:
+            raise ModelError(f"length = {length} exceeds 2^62; use a shorter ring or window")
+        check_whole(scale, "scale", least=1)
+        if len(pos) != len(vel):
+            raise ModelError(
+                f"positions has {len(pos)} entries but velocities {len(vel)}; "
+                "give one velocity per particle"
+            )
+        check_particles(pos, vel, length, scale, vmax, cls.boundary)
+        common = gcd(scale, int(np.gcd.reduce(vel))) if len(vel) else scale
+        units = units_for(acc, vmax, [Fraction(1, scale // common)])
+        vel //= common
+        vel *= units.q // (scale // common)
+        return cls(pos, vel, length, units, backend)
+
+    def copy(self: S) -> S:
+        """An independent copy (same time, travel and records)."""
+        other = type(self)(
+            self.positions.copy(), self.velocities.copy(), self.length, self.units, self.backend
+        )
+        other.initial_positions = self.initial_positions.copy()
+        other.time = self.time
+        other._moved, other._jams = list(self._moved), list(self._jams)
+        return other
+
+    def _check_run(self, steps: int) -> None:
+        reach = int(self.positions.max()) if self.n_particles else 0
+        check_travel(reach + self.length, steps, self.units)
+        if not self.ring:
+            check_gaps(reach + 1 + steps * self.units.dmax, self.units, "line span")
+
+    def run(self: S, steps: int = 1, *, record: bool = False) -> S:
+        """Apply T ``steps`` times in place and return ``self``.  With ``record``, also
+        note the space average velocity and the number of jams of the state after each
+        step (``space_average_velocity_per_step``, ``jams_per_step``)."""
+        check_steps(steps)
+        self._check_run(steps)
+        u = self.units
+        m, k = u.magic()
+        moved = np.zeros(steps, np.int64) if record else _NONE
+        jams = np.zeros(steps, np.int64) if record else _NONE
+        if steps:
+            self.kernels.run(
+                self.positions,
+                self.velocities,
+                self.length,
+                self.ring,
+                u.p,
+                u.q,
+                u.vq,
+                m,
+                k,
+                steps,
+                moved,
+                jams,
+            )
+        if record:
+            self._moved.append(moved)
+            self._jams.append(jams)
+        self.time += steps
+        self._after_run()
+        return self
+
+    def _after_run(self) -> None:
+        pass
+
+    @property
+    def sites(self) -> np.ndarray:
+        """The particles' current sites (mod L on a ring), in particle order."""
+        return self.positions % self.length if self.ring else self.positions
+
+    def to_config(self) -> Config:
+        """The current configuration as the spec writes it (tuple of Fractions, hole -1)."""
+        out = [HOLE] * self.length
+        for site, x in zip(self.sites.tolist(), self.velocities.tolist(), strict=True):
+            out[site] = Fraction(x, self.units.q)
+        return tuple(out)
+
+    @property
+    def travel(self) -> np.ndarray:
+        """L(x, i, t), t = ``time``: the distance each particle covered, in initial site
+        order (as ``spec.travel``)."""
+        return self.positions - self.initial_positions
+
+    def _stats(self) -> tuple[int, int]:
+        moved, jams = self.kernels.stats(
+            self.positions, self.velocities, self.length, self.ring, self.units.q
+        )
+        return int(moved), int(jams)
+
+    def space_average_velocity(self) -> Fraction:
+        """V^space of the current state: the mean of [x_i] over the particles (as spec)."""
+        if not self.n_particles:
+            raise ModelError("the configuration has no particles; V^space needs at least one")
+        return Fraction(self._stats()[0], self.n_particles)
+
+    def n_jams(self) -> int:
+        """The number of jams (e:jam-def1)-(e:jam-def2) of the current state."""
+        return self._stats()[1]
+
+    @property
+    def jams_per_step(self) -> np.ndarray:
+        """Jams after each recorded step (``run(..., record=True)``), in order."""
+        return np.concatenate([np.empty(0, np.int64), *self._jams])
+
+    def space_average_velocity_per_step(self) -> list[Fraction]:
+        """V^space after each recorded step (``run(..., record=True)``), in order."""
+        if not self.n_particles:
+            raise ModelError("the configuration has no particles; V^space needs at least one")
+        moved = np.concatenate([np.empty(0, np.int64), *self._moved])
+        return [Fraction(s, self.n_particles) for s in moved.tolist()]
+
+
+class Ring(Chain):
+    """A ring of ``length`` sites (space-periodic, the paper's numerics)."""
+
+    boundary = "ring"
+
+    def time_average_velocity(self, max_steps: int | None = None) -> Fraction:
+        """lim L(x, i, t)/t, exactly (Lemma 2.2), as ``spec.time_average_velocity``.
+
+        Brent's cycle detection on the configuration (two states kept, no table of
+        visited ones) finds the period p of the eventually periodic orbit and the total
+        distance r L all particles cover over one period; the limit is r L / (N p).
+        The state itself is left as it was.  ``max_steps`` bounds the search.
+        """
+        if not self.n_particles:
+            raise ModelError("the ring has no particles; the time average velocity needs one")
+        u = self.units
+        reach = int(self.positions.max()) + self.length
+        limit = (INT64_MAX - reach) // max(1, u.dmax)
+        cap = limit if max_steps is None else min(check_whole(max_steps, "max_steps"), limit)
+        m, k = u.magic()
+        period, total = self.kernels.ring_period(
+            self.positions, self.velocities, self.length, u.p, u.q, u.vq, m, k, cap
+        )
+        if period < 0:
+            raise ModelError(
+                f"max_steps: the orbit did not repeat within {cap} steps; raise max_steps"
+            )
+        return Fraction(int(total), self.n_particles * int(period))
+
+
+class Line(Chain):
+    """The line Z, every site outside the window 0..length-1 a hole; the window grows
+    on the right to hold every particle, as the spec's ``step`` does."""
+
+    boundary = "line"
+
+    def _after_run(self) -> None:
+        if self.n_particles:
+            self.length = max(self.length, int(self.positions[-1]) + 1)
+
+
+def check_whole(value: object, name: str, least: int = 0) -> int:
+    """A whole number >= ``least``, or a one-line ModelError naming it."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least:
+        raise ModelError(f"{name} must be a whole number >= {least}, got {value!r}")
+    return int(value)
+
+
+def check_particles(
+    pos: np.ndarray, vel: np.ndarray, length: int, scale: int, vmax: Fraction, boundary: str
+) -> None:
+    """(e:adm-pos) for particle arrays: sorted distinct sites in 0..length-1, velocities
+    in [0, v], and i + x_i < i_+, i.e. [x_i] < i_+ - i (no product can overflow)."""
+    if not len(pos):
+        return
+    outside = (pos < 0) | (pos >= length)
+    if outside.any():
+        i = int(np.argmax(outside))
+        raise ModelError(f"positions[{i}] = {pos[i]} is not a site 0..{length - 1}")
+    unsorted = pos[1:] <= pos[:-1]
+    if unsorted.any():
+        i = int(np.argmax(unsorted))
+        raise ModelError(
+            f"positions must increase: positions[{i + 1}] = {pos[i + 1]} "
+            f"follows {pos[i]}; sort them and drop repeats"
+        )
+    top = vmax * scale
+    wrong = (vel < 0) | (vel > min(INT64_MAX, top.numerator // top.denominator))
+    if wrong.any():
+        i = int(np.argmax(wrong))
+        raise NotAdmissible(
+            int(pos[i]),
+            f"velocity {Fraction(int(vel[i]), scale)} is outside "
+            f"[0, v] = [0, {vmax}]; lower it to at most {vmax}",
+        )
+    nxt = np.empty_like(pos)
+    nxt[:-1] = pos[1:]
+    nxt[-1] = pos[0] + length
+    blocked = vel // scale >= nxt - pos
+    if boundary == "line":
+        blocked[-1] = False
+    if blocked.any():
+        i = int(np.argmax(blocked))
+        raise NotAdmissible(
+            int(pos[i]),
+            f"velocity {Fraction(int(vel[i]), scale)} but the next "
+            f"particle is at site {nxt[i]}; an admissible velocity there is "
+            f"< {nxt[i] - pos[i]}",
+        )
+
+
+__all__ = ["Chain", "Line", "Ring"]
