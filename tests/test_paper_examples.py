@@ -6,7 +6,6 @@ from dataclasses import replace
 from fractions import Fraction
 
 import pytest
-
 from blank_traffic.spec import (
     HOLE,
     RULES,
