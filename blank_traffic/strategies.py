@@ -1,0 +1,150 @@
+"""Hypothesis strategies for admissible inputs of the model (Section 1, (e:adm-pos)).
+
+Public, so that other implementations can be tested against ours::
+
+    from hypothesis import given
+    from blank_traffic import spec
+    from blank_traffic.strategies import model_inputs
+
+    @given(model_inputs(boundary="ring"))
+    def test_mine(inputs):
+        x, a, v = inputs
+        assert my_step(x, a, v) == spec.step(x, a, v)
+
+Configurations are the spec's: tuples of Fractions, a hole is ``Fraction(-1)``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from fractions import Fraction
+from math import floor
+
+from hypothesis import strategies as st
+
+from blank_traffic.spec import HOLE, Config
+
+__all__ = [
+    "accelerations",
+    "admissible_configs",
+    "max_velocities",
+    "model_inputs",
+    "rationals",
+    "ring_batches",
+    "velocities",
+]
+
+#: The velocities v of the paper's numerics and of the differential tests.
+MAX_VELOCITIES = (1, 2, 3, 4)
+
+
+def rationals(
+    max_value: Fraction | int, max_denominator: int = 12, positive: bool = False
+) -> st.SearchStrategy[Fraction]:
+    """Fractions n/d with 1 <= d <= ``max_denominator`` in [0, max_value] (or (0, ...])."""
+    top = Fraction(max_value)
+
+    @st.composite
+    def build(draw: st.DrawFn) -> Fraction:
+        d = draw(st.integers(1, max_denominator))
+        n = draw(st.integers(1 if positive else 0, max(1 if positive else 0, floor(top * d))))
+        return Fraction(n, d)
+
+    return build()
+
+
+def accelerations(max_value: int = 3, max_denominator: int = 12) -> st.SearchStrategy[Fraction]:
+    """The acceleration a > 0 (e:maps): rationals up to ``max_value`` (a > 1 included) with
+    denominators up to ``max_denominator``, and the paper's favourites 1/2, 1/3, 1."""
+    return st.one_of(
+        st.sampled_from([Fraction(1, 2), Fraction(1, 3), Fraction(1)]),
+        rationals(max_value, max_denominator, positive=True),
+    )
+
+
+def max_velocities(
+    values: Sequence[int | Fraction] = MAX_VELOCITIES,
+) -> st.SearchStrategy[Fraction]:
+    """The maximal velocity v, one of ``values`` (default 1, 2, 3, 4)."""
+    return st.sampled_from([Fraction(value) for value in values])
+
+
+def velocities(
+    a: Fraction, v: Fraction, room: int | None, max_denominator: int = 12
+) -> st.SearchStrategy[Fraction]:
+    """An admissible velocity x of a particle whose next particle is ``room`` sites ahead
+    (None: no next particle): 0 <= x <= v and x < room (e:adm-pos).  Draws 0, multiples
+    of a, the largest value allowed, and other rationals with small denominators."""
+    top = v if room is None else min(v, Fraction(room))
+    strict = room is not None and room <= v
+
+    def admissible(x: Fraction) -> Fraction:
+        return Fraction(room - 1) if strict and room is not None and x >= room else x
+
+    return st.one_of(
+        st.just(Fraction(0)),
+        st.integers(0, floor(top / a)).map(lambda k: k * a),
+        st.just(top),
+        rationals(top, max_denominator),
+    ).map(admissible)
+
+
+@st.composite
+def admissible_configs(
+    draw: st.DrawFn,
+    a: Fraction,
+    v: Fraction,
+    boundary: str = "ring",
+    min_size: int = 0,
+    max_size: int = 20,
+    max_denominator: int = 12,
+) -> Config:
+    """An admissible configuration (e:adm-pos) for ``boundary`` "ring" or "line" of
+    ``min_size``..``max_size`` sites; the density varies from empty to full."""
+    size = draw(st.integers(min_size, max_size))
+    fill = draw(st.integers(0, 10))
+    occupied = [draw(st.integers(0, 9)) < fill for _ in range(size)]
+    sites = [i for i, here in enumerate(occupied) if here]
+    config = [HOLE] * size
+    for n, i in enumerate(sites):
+        if n + 1 < len(sites):
+            room: int | None = sites[n + 1] - i
+        else:
+            room = sites[0] + size - i if boundary == "ring" else None
+        config[i] = draw(velocities(a, v, room, max_denominator))
+    return tuple(config)
+
+
+@st.composite
+def model_inputs(
+    draw: st.DrawFn,
+    boundary: str = "ring",
+    min_size: int = 0,
+    max_size: int = 20,
+    max_denominator: int = 12,
+    v_values: Sequence[int | Fraction] = MAX_VELOCITIES,
+) -> tuple[Config, Fraction, Fraction]:
+    """(x, a, v): a random acceleration (a > 1 included, denominators up to
+    ``max_denominator``), v from ``v_values`` and an admissible x for them."""
+    a = draw(accelerations(max_denominator=max_denominator))
+    v = draw(max_velocities(v_values))
+    x = draw(admissible_configs(a, v, boundary, min_size, max_size, max_denominator))
+    return x, a, v
+
+
+@st.composite
+def ring_batches(
+    draw: st.DrawFn,
+    min_rings: int = 1,
+    max_rings: int = 8,
+    min_size: int = 1,
+    max_size: int = 16,
+    max_denominator: int = 12,
+) -> tuple[list[Config], Fraction, Fraction]:
+    """(configs, a, v): ``min_rings``..``max_rings`` admissible rings of one length."""
+    a = draw(accelerations(max_denominator=max_denominator))
+    v = draw(max_velocities())
+    size = draw(st.integers(min_size, max_size))
+    count = draw(st.integers(min_rings, max_rings))
+    ring = admissible_configs(a, v, "ring", size, size, max_denominator)
+    return [draw(ring) for _ in range(count)], a, v
