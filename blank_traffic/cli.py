@@ -20,10 +20,13 @@ class _Parser(argparse.ArgumentParser):
 
 def space_time_diagram(config: str, a: str, v: str, steps: int, boundary: str) -> list[str]:
     """One line per time step in the paper's notation (as in Fig. 2); on the line every
-    row is padded with holes to the widest one."""
+    row is padded with holes to the widest one, and all rows share one separator."""
     states = orbit(parse(config, a), a, v, steps, boundary)
     width = max(len(s) for s in states)
-    return [render(s + (HOLE,) * (width - len(s)), a) for s in states]
+    rows = [render(s + (HOLE,) * (width - len(s)), a, " ") for s in states]
+    if all(len(token) == 1 for row in rows for token in row.split()):
+        return [row.replace(" ", "") for row in rows]
+    return rows
 
 
 def cmd_simulate(args: argparse.Namespace) -> int:
