@@ -7,6 +7,8 @@ import argparse
 import sys
 from collections.abc import Callable, Sequence
 
+from blank_traffic.impl.cli import add_arguments as add_random_arguments
+from blank_traffic.impl.cli import simulate_random
 from blank_traffic.spec import HOLE, ModelError, orbit, parse, render
 
 Command = Callable[[argparse.Namespace], int]
@@ -30,6 +32,8 @@ def space_time_diagram(config: str, a: str, v: str, steps: int, boundary: str) -
 
 
 def cmd_simulate(args: argparse.Namespace) -> int:
+    if args.random is not None:
+        return simulate_random(args)
     if args.config is None:
         raise ModelError("simulate needs CONFIG, e.g. blank-traffic simulate '01..1.' --a 1/2")
     for row in space_time_diagram(args.config, args.a, args.v, args.steps, args.boundary):
@@ -46,6 +50,7 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--v", default="1", help="maximal velocity (default 1)")
     sim.add_argument("--steps", type=int, default=10, help="number of steps (default 10)")
     sim.add_argument("--boundary", choices=["ring", "line"], default="ring")
+    add_random_arguments(sim)
     sim.set_defaults(run=cmd_simulate)
     for name, register in EXTENSIONS:
         register(sub.add_parser(name, help=f"{name} (see --help)"))
