@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from fractions import Fraction
 
-from blank_traffic.spec import Config, ModelError
+from blank_traffic.spec import Config, ModelError, positive
 from blank_traffic.spec.model import check_boundary, check_steps
 from blank_traffic.spec.params import RationalLike
 
@@ -19,7 +19,8 @@ def state(
     boundary: str = "ring",
     backend: str = "auto",
 ) -> Chain:
-    """The ``Ring`` or ``Line`` of a spec configuration."""
+    """The ``Ring`` or ``Line`` of a spec configuration (checks in the spec's order)."""
+    positive(a, "a"), positive(v, "v")
     kind = Ring if check_boundary(boundary) == "ring" else Line
     return kind.from_config(x, a, v, backend=backend)
 

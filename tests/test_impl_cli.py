@@ -1,0 +1,59 @@
+"""``blank-traffic simulate --random N L``: the engine's summary, checked against the spec."""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import pytest
+from blank_traffic.impl.cli import random_state
+
+from blank_traffic import spec
+from blank_traffic.cli import main
+
+
+def test_random_states_are_admissible_and_seeded() -> None:
+    for boundary in ("ring", "line"):
+        x = random_state(40, 90, Fraction(1, 3), Fraction(2), boundary, seed=5).to_config()
+        assert spec.is_admissible(x, 2, boundary)
+        assert sum(1 for xi in x if xi >= 0) == 40
+        again = random_state(40, 90, Fraction(1, 3), Fraction(2), boundary, seed=5)
+        assert again.to_config() == x
+    other = random_state(40, 90, Fraction(1, 3), Fraction(2), "ring", seed=6)
+    assert other.to_config() != random_state(40, 90, Fraction(1, 3), 2, "ring", 5).to_config()
+
+
+@pytest.mark.parametrize("boundary", ["ring", "line"])
+def test_summary_equals_the_spec_on_the_same_random_state(
+    boundary: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    a, v, steps = Fraction(1, 2), Fraction(2), 30
+    x = random_state(20, 60, a, v, boundary, seed=3).to_config()
+    args = ["simulate", "--random", "20", "60", "--seed", "3", "--a", "1/2", "--v", "2"]
+    assert main([*args, "--steps", str(steps), "--boundary", boundary]) == 0
+    out = capsys.readouterr().out
+    orbit = spec.orbit(x, a, v, steps, boundary)
+    total = sum(spec.travel(x, a, v, steps, boundary))
+    mean = Fraction(total, 20 * steps)
+    flux = Fraction(total, 60 * steps)
+    jams = len(spec.jams(orbit[-1], boundary))
+    assert f"mean velocity  {float(mean):.6f}" in out
+    assert f"flux           {float(flux):.6f}" in out
+    assert f"jams at the end  {jams}\n" in out
+    assert f"{float(spec.space_average_velocity(orbit[-1])):.6f}" in out
+
+
+@pytest.mark.parametrize(
+    ("extra", "text"),
+    [
+        (["--random", "50", "10"], "0 <= N <= L"),
+        (["01.", "--random", "1", "3"], "either CONFIG or --random"),
+        (["--random", "1", "3", "--steps", "-1"], "steps must be"),
+        (["--random", "1", "3", "--v", "0"], "v must be positive"),
+    ],
+)
+def test_bad_random_input_is_one_line_and_status_2(
+    extra: list[str], text: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["simulate", "--a", "1/2", *extra]) == 2
+    err = capsys.readouterr().err
+    assert text in err and err.count("\n") == 1

@@ -1,0 +1,165 @@
+"""impl refuses what the spec refuses, and what would overflow int64, with one-line errors."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from fractions import Fraction
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from blank_traffic import impl, spec
+from blank_traffic.strategies import model_inputs
+
+BACKENDS = impl.available()
+ENTRIES = [Fraction(-1), Fraction(0), Fraction(1, 2), Fraction(1), Fraction(2), Fraction(5), 7]
+
+
+def outcome(f: Callable[..., object], *args: object, **kwargs: object) -> object:
+    """The result, or the exception's type and message."""
+    try:
+        return f(*args, **kwargs)
+    except spec.ModelError as err:
+        return type(err), str(err)
+
+
+@settings(max_examples=150, deadline=None, derandomize=True)
+@given(
+    x=st.lists(st.sampled_from(ENTRIES), max_size=8),
+    a=st.sampled_from(["1/2", "2", "0", "-1/3", "x", 0.1]),
+    v=st.sampled_from([1, "3/2", 0]),
+    boundary=st.sampled_from(["ring", "line", "torus"]),
+)
+def test_any_input_same_result_or_same_error_as_spec(
+    x: list[object], a: object, v: object, boundary: str
+) -> None:
+    """On arbitrary, mostly inadmissible input: the same configuration or the same error."""
+    expected = outcome(spec.step, x, a, v, boundary)
+    for backend in BACKENDS:
+        assert outcome(impl.step, x, a, v, boundary, backend=backend) == expected
+
+
+def one_line(err: pytest.ExceptionInfo[BaseException]) -> str:
+    message = str(err.value)
+    assert "\n" not in message and message
+    return message
+
+
+def test_a_huge_common_denominator_is_refused() -> None:
+    x = (Fraction(1, 2**62), spec.HOLE, spec.HOLE)
+    with pytest.raises(spec.ModelError) as err:
+        impl.Ring.from_config(x, "1/3")
+    assert "q (the common denominator" in one_line(err)
+
+
+def test_a_ring_too_long_for_its_denominator_is_refused() -> None:
+    with pytest.raises(spec.ModelError) as err:
+        impl.Ring.from_arrays([0], [0], 2**60, "1/12")
+    assert "length * q" in one_line(err)
+
+
+def test_positions_that_would_leave_int64_are_refused() -> None:
+    ring = impl.Ring.from_arrays([0, 5], [0, 0], 10, 1, 4)
+    with pytest.raises(spec.ModelError) as err:
+        ring.run(2**62)
+    assert one_line(err).startswith("steps:")
+    assert ring.time == 0 and ring.positions.tolist() == [0, 5]  # refused before running
+
+
+def test_a_line_whose_gaps_would_leave_int64_is_refused() -> None:
+    line = impl.Line.from_arrays([0, 1], [0, 0], 2, "1/12", 1)
+    with pytest.raises(spec.ModelError) as err:
+        line.run(2**61)
+    assert "line span * q" in one_line(err)
+
+
+def test_batch_overflow_and_bad_parameters_are_refused() -> None:
+    x = np.array([[0, -1]])
+    with pytest.raises(spec.ModelError) as err:
+        impl.batch_step(x, 2**62, 2**62, 2**62)
+    assert "v q + a q" in one_line(err)
+    with pytest.raises(spec.ModelError) as err:
+        impl.batch_step(x, 0, 3, 3)
+    assert one_line(err).startswith("p must be")
+    with pytest.raises(spec.ModelError) as err:
+        impl.batch_step(np.array([0, -1]), 1, 3, 3)
+    assert "(B, L)" in one_line(err)
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_inadmissible_batch_rows_are_named(backend: str) -> None:
+    x = np.array([[0, -1, 0, -1], [3, 0, -1, -1]])  # row 1: velocity 1 runs into site 1
+    with pytest.raises(spec.NotAdmissible) as err:
+        impl.batch_step(x, 1, 3, 3, backend=backend)
+    assert err.value.site == 0 and "row 1" in one_line(err)
+    with pytest.raises(spec.NotAdmissible) as err:
+        impl.batch_step(np.array([[0, -2]]), 1, 3, 3, backend=backend)
+    assert err.value.site == 1 and "row 0" in one_line(err)
+
+
+@pytest.mark.parametrize(
+    ("positions", "velocities", "length", "text"),
+    [
+        ([0, 0], [0, 0], 4, "positions must increase"),
+        ([2, 1], [0, 0], 4, "positions must increase"),
+        ([0, 4], [0, 0], 4, "not a site"),
+        ([0, 2], [0, 5], 4, "outside [0, v]"),
+        ([0, 2], [-1, 0], 4, "outside [0, v]"),
+        ([0, 1], [1, 0], 4, "next particle is at site 1"),
+        ([0, 3], [0, 1], 4, "next particle is at site 4"),
+        ([0.0, 1.0], [0, 0], 4, "1-D array of integers"),
+        ([0, 1], [0], 4, "one velocity per particle"),
+        ([[0, 1]], [[0, 0]], 4, "1-D array of integers"),
+    ],
+)
+def test_from_arrays_refuses_inadmissible_arrays(
+    positions: list[object], velocities: list[object], length: int, text: str
+) -> None:
+    with pytest.raises(spec.ModelError) as err:
+        impl.Ring.from_arrays(positions, velocities, length, "1/2", 1)
+    assert text in one_line(err)
+
+
+def test_from_arrays_on_the_line_lets_the_last_particle_run() -> None:
+    line = impl.Line.from_arrays([0, 3], [0, 2], 4, "1/2", 1, scale=2)
+    x = (Fraction(0), spec.HOLE, spec.HOLE, Fraction(1))
+    assert line.to_config() == x
+    assert line.run(3).to_config() == spec.orbit(x, "1/2", 1, 3, "line")[-1]
+    assert line.length == 7
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_division_fallback_for_denominators_too_large_for_the_multiply(backend: str) -> None:
+    """a = 1/2^40: q v q leaves int64, so the kernels divide; still equal to the spec."""
+    a = Fraction(1, 2**40)
+    x = (Fraction(1), spec.HOLE, spec.HOLE, Fraction(1, 3), spec.HOLE, Fraction(0))
+    ring = impl.Ring.from_config(x, a, 1, backend=backend)
+    assert ring.units.magic() == (0, 0)
+    assert ring.run(20).to_config() == spec.orbit(x, a, 1, 20)[-1]
+
+
+def test_unknown_backend_and_search_limit() -> None:
+    with pytest.raises(spec.ModelError) as err:
+        impl.step((Fraction(0),), 1, backend="cuda")
+    assert "backend must be one of" in one_line(err)
+    ring = impl.Ring.from_arrays([0], [0], 1000, "1/7", 1)
+    with pytest.raises(spec.ModelError) as err:
+        ring.time_average_velocity(max_steps=10)
+    assert one_line(err).startswith("max_steps:")
+    assert ring.time_average_velocity() == 1
+
+
+@settings(max_examples=30, deadline=None, derandomize=True)
+@given(inputs=model_inputs(boundary="ring", min_size=1, max_size=10), steps=st.integers(0, 20))
+def test_time_average_after_running_and_copies_are_independent(
+    inputs: tuple[spec.Config, Fraction, Fraction], steps: int
+) -> None:
+    x, a, v = inputs
+    ring = impl.Ring.from_config(x, a, v)
+    twin = ring.copy().run(steps)
+    assert ring.to_config() == spec.check_admissible(x, v) and ring.time == 0
+    assert twin.to_config() == spec.orbit(x, a, v, steps)[-1]
+    if twin.n_particles:
+        assert twin.time_average_velocity() == spec.time_average_velocity(twin.to_config(), a, v)
