@@ -34,8 +34,10 @@ def space_time_diagram(config: str, a: str, v: str, steps: int, boundary: str) -
 def cmd_simulate(args: argparse.Namespace) -> int:
     if args.random is not None:
         return simulate_random(args)
-    if args.config is None:
-        raise ModelError("simulate needs CONFIG, e.g. blank-traffic simulate '01..1.' --a 1/2")
+    if args.config is None or not args.config.strip():
+        raise ModelError(
+            "simulate needs a non-empty CONFIG, e.g. blank-traffic simulate 01..1. --a 1/2"
+        )
     for row in space_time_diagram(args.config, args.a, args.v, args.steps, args.boundary):
         print(row)
     return 0

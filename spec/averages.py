@@ -9,14 +9,21 @@ from math import floor, gcd
 
 from .errors import ClaimViolation, ModelError
 from .jams import n_particles, w
-from .model import accelerate_unchecked, check_admissible, check_boundary, check_steps, shift
+from .model import (
+    accelerate_unchecked,
+    as_config,
+    check_admissible,
+    check_boundary,
+    check_steps,
+    shift,
+)
 from .notation import Config
 from .params import RationalLike, positive, to_fraction
 
 
 def density(x: Sequence[object], n: int | None = None, m: int | None = None) -> Fraction:
     """(e:den-fin) rho(x[n, m]) = N_p(x[n, m]) / (m - n + 1); by default the whole tuple."""
-    config = tuple(to_fraction(xi, f"site {i}") for i, xi in enumerate(x))
+    config = as_config(x)
     lo = 0 if n is None else n
     hi = len(config) - 1 if m is None else m
     if hi < lo:
@@ -55,7 +62,7 @@ def travel(
 
 def space_average_velocity(x: Sequence[object]) -> Fraction:
     """V^space over the whole window or ring: the mean of [x_i] over the particles."""
-    config = tuple(to_fraction(xi, f"site {i}") for i, xi in enumerate(x))
+    config = as_config(x)
     moves = [floor(xi) for xi in config if xi >= 0]
     if not moves:
         raise ModelError("the configuration has no particles; V^space needs at least one")
@@ -108,7 +115,7 @@ def fundamental_diagram(
     """(e:00) FD(rho) = min{v, (1/rho - 1)/w}, together with v where gamma_1 <= rho <= gamma_2.
 
     The indicator term contributes v on [gamma_1, gamma_2] and nothing elsewhere (read
-    literally, 1_[..](rho) v would add the velocity 0 outside; docs/ERRATA.md, E8).
+    literally, 1_[..](rho) v would add the velocity 0 outside; docs/ERRATA.md, E9).
     """
     density_ = to_fraction(rho, "rho")
     vmax = positive(v, "v")

@@ -12,9 +12,16 @@ from fractions import Fraction
 from math import ceil
 
 from .errors import ModelError
-from .model import accelerate_unchecked, as_config, check_admissible, check_boundary, shift
+from .model import (
+    accelerate_unchecked,
+    as_config,
+    check_admissible,
+    check_boundary,
+    check_steps,
+    shift,
+)
 from .notation import HOLE, Config
-from .params import RationalLike, positive
+from .params import RationalLike, positive, to_fraction
 
 JamSegment = tuple[int, int]
 
@@ -27,7 +34,7 @@ def at(x: Config, i: int) -> Fraction:
 def w(z: RationalLike, a: RationalLike) -> int:
     """(e:weight) w(z) = ceil((1 - z)/a) if z >= 0, else 0; w(0) is the paper's w = ceil(1/a)."""
     acc = positive(a, "a")
-    zz = Fraction(z)
+    zz = to_fraction(z, "z")
     return ceil((1 - zz) / acc) if zz >= 0 else 0
 
 
@@ -43,7 +50,7 @@ def n_holes(x: Config, n: int, m: int) -> int:
 
 def weight(x: Sequence[Fraction], n: int, m: int, a: RationalLike) -> int:
     """(eq:weight-seg) W(x[n, m]) = w N_p(x[n, m-1]) + w(x_m), for n <= m."""
-    config = tuple(Fraction(xi) for xi in x)
+    config = as_config(x)
     if n > m:
         raise ModelError(f"segment x[{n}, {m}] is empty; W needs n <= m")
     return w(0, a) * n_particles(config, n, m - 1) + w(at(config, m), a)
@@ -58,7 +65,7 @@ def jams(x: Sequence[Fraction], boundary: str = "line") -> tuple[JamSegment, ...
     """(e:jam-def1)-(e:jam-def2): all (n, m) with 0 <= x_i < 1 on [n, m], x_{n-1} < 0,
     |x_{m+1}| >= 1.  On a ring n is in 0..L-1 and m = n + length - 1 may pass L - 1."""
     check_boundary(boundary)
-    config = tuple(Fraction(xi) for xi in x)
+    config = as_config(x)
     size = len(config)
 
     def site(i: int) -> Fraction:
@@ -85,9 +92,9 @@ def check_jam(x: Config, n: int, m: int) -> None:
 
 
 def lifetime_bound(m: int, a: Fraction) -> int:
-    """J(t) outlives no more than w (m + 1) steps: its leading particle reaches velocity 1
-    within w steps (nothing blocks it), so m(t) drops by one at least every w steps, and
-    no particle on the line is ever left of site 0."""
+    """For v >= 1, J(t) outlives no more than w (m + 1) steps: its leading particle reaches
+    velocity 1 within w steps (nothing blocks it), so m(t) drops by one at least every w
+    steps, and no particle on the line is ever left of site 0."""
     return w(0, a) * (m + 1)
 
 
@@ -129,10 +136,12 @@ def lifetime(
 
     This is the reading Theorem 2.1 needs; (e:life-def) as printed, sup{t > 0: |J(t)| > 0},
     is one less (docs/ERRATA.md, E5).  ``horizon`` defaults to the proven bound w (m + 1),
-    so the default never gives None; a smaller horizon gives None when J outlives it.
+    so for v >= 1 the default never gives None; a smaller horizon gives None when J
+    outlives it.  For v < 1 no particle ever reaches velocity 1 and every jam outlives
+    any horizon.
     """
     acc = positive(a, "a")
-    limit = lifetime_bound(m, acc) if horizon is None else horizon
+    limit = lifetime_bound(m, acc) if horizon is None else check_steps(horizon, "horizon")
     count = sum(1 for _ in jam_history(x, n, m, acc, v, limit))
     return count if count <= limit else None
 
@@ -152,6 +161,13 @@ def basin_by_theorem(x: Sequence[object], n: int, m: int, a: RationalLike) -> in
         if all(at(config, k - i) < 1 - i * acc for i in (1, 2)):
             return k
     return None
+
+
+def lifetime_by_theorem(x: Sequence[object], n: int, m: int, a: RationalLike) -> int:
+    """(e:life-time) tau(J) = W(BA(J)) with BA from ``basin_by_theorem``; for k = -infinity
+    BA is the whole left tail (the footnote), whose weight on the line is W(x[0, m])."""
+    k = basin_by_theorem(x, n, m, a)
+    return weight(x, min(n, 0) if k is None else k, m, a)
 
 
 def basin_by_dynamics(

@@ -11,7 +11,7 @@ from collections.abc import Sequence
 from fractions import Fraction
 
 from .errors import ModelError
-from .params import RationalLike, positive
+from .params import RationalLike, positive, to_fraction
 
 #: The entry of a hole (Section 1: holes are set to -1).
 HOLE = Fraction(-1)
@@ -40,9 +40,12 @@ def _velocity(token: str, a: Fraction, site: int) -> Fraction:
     sign, body = (-1, token[1:]) if token.startswith("-") else (1, token)
     if body == "a":
         return sign * a
+    canonical = all(part == "0" or not part.startswith("0") for part in body.split("/"))
     try:
-        if body and all(ch.isdigit() or ch == "/" for ch in body):
-            return sign * Fraction(body)
+        if body and canonical and body != "-0" and all(ch.isdigit() or ch == "/" for ch in body):
+            value = sign * to_fraction(body, f"site {site}")
+            if not (sign < 0 and value == 0):
+                return value
     except (ValueError, ZeroDivisionError):
         pass
     raise ModelError(

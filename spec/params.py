@@ -11,10 +11,23 @@ RationalLike = int | Fraction | str | float
 
 #: A float is accepted only when it is exactly a fraction with a denominator up to this.
 MAX_FLOAT_DENOMINATOR = 1024
+#: Numerators and denominators are refused beyond this many digits (they could not be
+#: printed in the paper's notation, and no configuration needs them).
+MAX_DIGITS = 100
 
 
 def to_fraction(value: object, name: str) -> Fraction:
     """``value`` as an exact Fraction; a float only when it is exactly p/q with small q."""
+    q = _exact(value, name)
+    if max(abs(q.numerator), q.denominator) >= 10**MAX_DIGITS:
+        raise ModelError(
+            f"{name}: numerator or denominator has more than {MAX_DIGITS} digits; "
+            "use a smaller number"
+        )
+    return q
+
+
+def _exact(value: object, name: str) -> Fraction:
     if isinstance(value, bool):
         raise ModelError(f"{name}: {value!r} is a bool; pass a number such as 1 or '1/2'")
     if isinstance(value, Fraction):
@@ -33,6 +46,8 @@ def to_fraction(value: object, name: str) -> Fraction:
             )
         return exact
     if isinstance(value, str):
+        if len(value) > 2 * MAX_DIGITS + 2:
+            raise ModelError(f"{name}: {value[:20]!r}... is too long to be a parameter")
         try:
             return Fraction(value.strip())
         except (ValueError, ZeroDivisionError):

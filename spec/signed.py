@@ -4,7 +4,8 @@ A configuration is a tuple of ``(site, velocity)`` pairs sorted by site, over al
 Two readings of the rules (docs/ERRATA.md, E1-E3):
 
 ``"literal"``  the rules exactly as printed: the integer part is the floor the text
-               defines, (e:adm-cor1) is applied only to particles where (e:adm) fails,
+               defines, (e:adm-cor1) is applied only to particles i where (e:adm) fails
+               at site i, i.e. for the pair (i, i_+),
                and (e:adm-cor2) is x_i -> max{x_i, i - (i-1)_- - 1 - max{0, x_{(i-1)_-}}}.
 ``"figure"``   the reading under which Fig. 2 is reproduced exactly: the integer part
                truncates towards zero, (e:adm-cor1) is applied to every particle (as the

@@ -11,7 +11,9 @@ from blank_traffic.spec import (
     ModelError,
     NotAdmissible,
     check_admissible,
+    density,
     fundamental_diagram,
+    jams,
     lifetime,
     parse,
     signed_step,
@@ -130,3 +132,26 @@ def test_cli_errors_are_one_line_with_exit_status_2(args: list[str], message: st
     assert message in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1
     assert "Traceback" not in done.stderr
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (lambda: parse("01 1", "1/2"), "cannot read token '01'"),
+        (lambda: parse("-0", 1), "cannot read token '-0'"),
+        (lambda: step(parse("0..", 1), "1/" + "9" * 200), "more than 100 digits"),
+        (lambda: lifetime(parse("0", 1), 0, 0, "1/2", 1, -1), "horizon must be a whole number"),
+        (lambda: jams(("a",)), "site 0: cannot read 'a'"),
+        (lambda: jams((Fraction(-1, 2), 0)), "site 0: entry -1/2 is neither a hole"),
+        (lambda: density((-5,)), "site 0: entry -5 is neither a hole"),
+    ],
+)
+def test_malformed_values_are_model_errors(call: object, message: str) -> None:
+    with pytest.raises(ModelError) as err:
+        call()  # type: ignore[operator]
+    assert message in one_line(err)
+
+
+def test_cli_rejects_an_empty_configuration() -> None:
+    done = run_cli("simulate", "  ", "--a", "1/2")
+    assert done.returncode == 2 and "non-empty CONFIG" in done.stderr

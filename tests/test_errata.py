@@ -15,6 +15,7 @@ from blank_traffic.spec import (
     jam_history,
     jams,
     lifetime,
+    lifetime_by_theorem,
     n_holes,
     parse,
     signed_admissible,
@@ -45,11 +46,13 @@ def test_e5_footnote_example_the_stopped_particle_is_j_of_1() -> None:
     assert basin_by_dynamics(x, 3, 3, HALF) == (1, 3)
 
 
-def test_e6_theorem_2_1_finds_no_basin_at_a_equal_one() -> None:
-    x = parse("0", 1)
-    assert lifetime(x, 0, 0, 1) == 1
-    assert n_holes(x, 0, 0) + 1 == weight(x, 0, 0, 1)  # (eq:life-time-h) holds at k = 0 ...
-    assert basin_by_theorem(x, 0, 0, 1) is None  # ... but x_{-2} < 1 - 2a = -1 never does
+def test_e6_theorem_2_1_at_a_equal_one() -> None:
+    x = parse("0.0", 1)
+    assert n_holes(x, 2, 2) + 1 == weight(x, 2, 2, 1) == 1  # (eq:life-time-h) holds at k = 2
+    assert basin_by_theorem(x, 2, 2, 1) is None  # ... but x_{k-2} < 1 - 2a = -1 never does
+    assert lifetime_by_theorem(x, 2, 2, 1) == weight(x, 0, 2, 1) == 2  # BA: the left tail
+    assert lifetime(x, 2, 2, 1) == 1
+    assert basin_by_dynamics(x, 2, 2, 1) == (2,)
 
 
 @pytest.mark.parametrize(
@@ -86,7 +89,7 @@ def zero_velocity_lines(size: int) -> list[tuple[Fraction, ...]]:
     ]
 
 
-@pytest.mark.parametrize(("a", "wrong"), [(HALF, 168), (THIRD, 196)])
+@pytest.mark.parametrize(("a", "wrong"), [(HALF, 168), (THIRD, 196), (Fraction(1), 380)])
 def test_theorem_2_1_census(a: Fraction, wrong: int) -> None:
     """E7: all line configurations of 1..8 sites with velocities 0, every jam: 1024 jams,
     and the number of them on which Theorem 2.1 as printed gives the wrong life-time."""
@@ -95,8 +98,7 @@ def test_theorem_2_1_census(a: Fraction, wrong: int) -> None:
         for x in zero_velocity_lines(size):
             for n, m in jams(x):
                 total += 1
-                k = basin_by_theorem(x, n, m, a)
-                failures += k is None or weight(x, k, m, a) != lifetime(x, n, m, a)
+                failures += lifetime_by_theorem(x, n, m, a) != lifetime(x, n, m, a)
     assert (total, failures) == (1024, wrong)
 
 
