@@ -48,7 +48,7 @@ def n_holes(x: Config, n: int, m: int) -> int:
     return max(0, m - n + 1) - n_particles(x, n, m)
 
 
-def weight(x: Sequence[Fraction], n: int, m: int, a: RationalLike) -> int:
+def weight(x: Sequence[object], n: int, m: int, a: RationalLike) -> int:
     """(eq:weight-seg) W(x[n, m]) = w N_p(x[n, m-1]) + w(x_m), for n <= m."""
     config = as_config(x)
     if n > m:
@@ -61,7 +61,7 @@ def is_jam_site(z: Fraction) -> bool:
     return 0 <= z < 1
 
 
-def jams(x: Sequence[Fraction], boundary: str = "line") -> tuple[JamSegment, ...]:
+def jams(x: Sequence[object], boundary: str = "line") -> tuple[JamSegment, ...]:
     """(e:jam-def1)-(e:jam-def2): all (n, m) with 0 <= x_i < 1 on [n, m], x_{n-1} < 0,
     |x_{m+1}| >= 1.  On a ring n is in 0..L-1 and m = n + length - 1 may pass L - 1."""
     check_boundary(boundary)
