@@ -116,28 +116,31 @@ def ring_period(pos, vel, length, p, q, vq, m, k, max_steps):
 @njit(cache=True)
 def batch_run(x, p, q, vq, m, k, steps, out):
     """``steps`` applications of T to every row of ``x``, into ``out``; row by row, each
-    row read whole before it is written, so ``out`` may be ``x``."""
+    row read whole before it is written, so ``out`` may be ``x``.  The particles of a row
+    are gathered without branches (every site is written, only particles are counted)."""
     rings, length = x.shape
-    sites = np.empty(length, np.int64)
-    vels = np.empty(length, np.int64)
+    sites = np.empty(length + 1, np.int64)
+    vels = np.empty(length + 1, np.int64)
     src = x
     for _ in range(steps):
         for r in range(rings):
             count = 0
             for s in range(length):
                 e = src[r, s]
-                if e >= 0:
-                    sites[count] = s + move(e, q, m, k)
-                    vels[count] = e
-                    count += 1
+                sites[count] = s + move(e, q, m, k)
+                vels[count] = e
+                count += e >= 0
             for s in range(length):
                 out[r, s] = -1
+            if count == 0:
+                continue
+            sites[count] = sites[0] + length  # i_+ of the last particle, one period on
             for c in range(count):
-                nxt = sites[c + 1] if c + 1 < count else sites[0] + length
                 here = sites[c]
-                out[r, here - length if here >= length else here] = min(
-                    vels[c] + p, (nxt - here - 1) * q, vq
-                )
+                new = min(vels[c] + p, (sites[c + 1] - here - 1) * q, vq)
+                if here >= length:
+                    here -= length
+                out[r, here] = new
         src = out
 
 

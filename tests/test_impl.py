@@ -14,7 +14,7 @@ from blank_traffic.strategies import model_inputs, ring_batches
 
 BACKENDS = impl.available()
 FAST = settings(
-    max_examples=60,
+    max_examples=200,
     deadline=None,
     derandomize=True,
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
@@ -48,6 +48,22 @@ def test_orbit_travel_jams_and_space_velocity_equal_spec(
         assert state.space_average_velocity() == spec.space_average_velocity(orbit[-1])
     if steps:
         assert impl.step(x, a, v, boundary, backend=backend) == orbit[1]
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+@pytest.mark.parametrize("boundary", ["ring", "line"])
+@settings(FAST, max_examples=60)
+@given(inputs=st.data())
+def test_rational_maximal_velocities_equal_spec(
+    backend: str, boundary: str, inputs: st.DataObject
+) -> None:
+    """Beyond the v in {1, 2, 3, 4} of the paper's numerics: v = 1/2, 3/2, 5/2, 7/3."""
+    rational = (Fraction(1, 2), Fraction(3, 2), Fraction(5, 2), Fraction(7, 3))
+    x, a, v = inputs.draw(model_inputs(boundary=boundary, v_values=rational))
+    steps = inputs.draw(st.integers(0, 50))
+    state = impl.state(x, a, v, boundary, backend).run(steps)
+    assert state.to_config() == spec.orbit(x, a, v, steps, boundary)[-1]
+    assert state.travel.tolist() == list(spec.travel(x, a, v, steps, boundary))
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
