@@ -61,11 +61,21 @@ def bench_ring(steps: int) -> float:
             np.copyto(dst_pos, ring.positions)
             np.copyto(dst_vel, ring.velocities)
 
+    def touch() -> None:
+        for _ in range(steps):
+            np.add(ring.positions, 0, out=ring.positions)
+            np.add(ring.velocities, 0, out=ring.velocities)
+
     bound = best(copy) / steps
+    in_place = best(touch) / steps
     print(f"(iv)  copyto of the state    {bound * 1e3:10.3f} ms/step ({n / bound:.3e} particles/s)")
     print(
         f"      engine                 {engine * 1e3:10.3f} ms/step; "
-        f"fraction of the copy bound {bound / engine:.2f}"
+        f"engine speed / copy speed {bound / engine:.2f}"
+    )
+    print(
+        f"      in place, add 0        {in_place * 1e3:10.3f} ms/step (reads and writes the "
+        f"arrays where they are, as the engine does); ratio {in_place / engine:.2f}"
     )
     return engine
 
