@@ -88,19 +88,18 @@ class Chain:
         backend: str = "auto",
     ) -> S:
         """The state of a spec configuration (tuple of Fractions, hole = -1), checked
-        admissible (e:adm-pos) by the spec itself."""
+        admissible (e:adm-pos): by a fast check when every entry is a Fraction or an
+        int, and otherwise, or when that check fails, by the spec itself (its errors)."""
         acc, vmax = positive(a, "a"), positive(v, "v")
-        config = check_admissible(x, vmax, cls.boundary)
-        sites = [i for i, xi in enumerate(config) if xi >= 0]
-        units = units_for(acc, vmax, (config[i] for i in sites))
-        velocities = [int(config[i] * units.q) for i in sites]
-        return cls(
-            np.array(sites, np.int64),
-            np.array(velocities, np.int64),
-            len(config),
-            units,
-            backend,
-        )
+        fast = quick_particles(x, acc, vmax, cls.boundary)
+        if fast is not None:
+            sites, scaled, units = fast
+        else:
+            config = check_admissible(x, vmax, cls.boundary)
+            sites = [i for i, xi in enumerate(config) if xi >= 0]
+            units = units_for(acc, vmax, (config[i] for i in sites))
+            scaled = [int(config[i] * units.q) for i in sites]
+        return cls(np.array(sites, np.int64), np.array(scaled, np.int64), len(x), units, backend)
 
     @classmethod
     def from_arrays(
@@ -194,8 +193,11 @@ class Chain:
     def to_config(self) -> Config:
         """The current configuration as the spec writes it (tuple of Fractions, hole -1)."""
         out = [HOLE] * self.length
+        values: dict[int, Fraction] = {}
         for site, x in zip(self.sites.tolist(), self.velocities.tolist(), strict=True):
-            out[site] = Fraction(x, self.units.q)
+            if x not in values:
+                values[x] = Fraction(x, self.units.q)
+            out[site] = values[x]
         return tuple(out)
 
     @property
@@ -272,6 +274,43 @@ class Line(Chain):
     def _after_run(self) -> None:
         if self.n_particles:
             self.length = max(self.length, int(self.positions[-1]) + 1)
+
+
+def quick_particles(
+    x: object, a: Fraction, vmax: Fraction, boundary: str
+) -> tuple[list[int], list[int], Units] | None:
+    """Sites, velocities times q and units of ``x`` when every entry is a Fraction or an
+    int and x is admissible (e:adm-pos); None when it is not, or when anything else
+    needs the spec's own checks and messages (``check_admissible``)."""
+    if not isinstance(x, (tuple, list)) or boundary not in ("ring", "line"):
+        return None
+    sites, found = [], []
+    for i, xi in enumerate(x):
+        kind = type(xi)
+        if kind is not Fraction and kind is not int:
+            return None
+        if xi == -1:
+            continue
+        if xi < 0:
+            return None
+        sites.append(i)
+        found.append(Fraction(xi))
+    try:
+        units = units_for(a, vmax, found)
+        scaled = [xi.numerator * (units.q // xi.denominator) for xi in found]
+        if scaled and max(scaled) > units.vq:
+            return None
+        check_particles(
+            np.array(sites, np.int64),
+            np.array(scaled, np.int64),
+            len(x),
+            units.q,
+            vmax,
+            boundary,
+        )
+    except ModelError:
+        return None
+    return sites, scaled, units
 
 
 def check_whole(value: object, name: str, least: int = 0) -> int:

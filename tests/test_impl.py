@@ -186,3 +186,19 @@ def test_magic_division_and_plain_division_agree(backend: str, q: int, v: int) -
         )
         results.append((pos.tolist(), vel.tolist()))
     assert results[0] == results[1]
+
+
+@FAST
+@given(inputs=st.data())
+def test_fast_and_spec_checked_conversions_agree(inputs: st.DataObject) -> None:
+    """from_config checks Fraction/int tuples itself and other entries (here strings)
+    through spec.check_admissible: both give the same state."""
+    boundary = inputs.draw(st.sampled_from(["ring", "line"]))
+    x, a, v = inputs.draw(model_inputs(boundary=boundary, max_size=16))
+    kind = impl.Ring if boundary == "ring" else impl.Line
+    fast = kind.from_config(x, a, v)
+    slow = kind.from_config([str(xi) for xi in x], a, v)
+    assert fast.units == slow.units and fast.length == slow.length == len(x)
+    assert fast.positions.tolist() == slow.positions.tolist()
+    assert fast.velocities.tolist() == slow.velocities.tolist()
+    assert fast.to_config() == spec.check_admissible(x, v, boundary)
