@@ -14,7 +14,16 @@ from blank_traffic import impl, spec
 from blank_traffic.strategies import model_inputs
 
 BACKENDS = impl.available()
-ENTRIES = [Fraction(-1), Fraction(0), Fraction(1, 2), Fraction(1), Fraction(2), Fraction(5), 7]
+ENTRIES = [
+    Fraction(-1),
+    Fraction(0),
+    Fraction(1, 2),
+    Fraction(1),
+    Fraction(2),
+    Fraction(5),
+    7,
+    10**30,
+]
 
 
 def outcome(f: Callable[..., object], *args: object, **kwargs: object) -> object:
