@@ -10,6 +10,17 @@
 Velocities are integers in units of 1/q (``Units``); inputs whose arithmetic could leave
 int64 are refused with a ModelError.  Kernels: compiled (numba) when available, numpy
 otherwise (``backend=`` "auto", "numba", "numpy"); both are tested against the spec.
+
+Overflow limits, checked before any arithmetic (``units``): q itself, v q + a q (a
+velocity after acceleration), L q (a gap in units 1/q on a ring; on the line the span
+the particles can reach), and each position after the requested steps, which grows by at
+most [v] per step (positions stay unwrapped so that ``travel`` is a difference).  The
+compiled kernels compute [x / q] as (x m) >> k, exact for 0 <= x <= v q; when m v q
+would leave int64 they divide instead.
+
+``Ring.time_average_velocity`` uses Brent's cycle detection on the configuration (two
+states in memory; one comparison per step that usually stops at the first particle), so
+rings of 10^5 sites take seconds, not a table of every visited state.
 """
 
 from .api import run, state, step, time_average_velocity
