@@ -23,6 +23,8 @@ ENTRIES = [
     Fraction(5),
     7,
     10**30,
+    Fraction(1, 10**100),  # beyond the spec's digit limit, and q would leave int64
+    Fraction(1, 2**70),
 ]
 
 
@@ -47,7 +49,11 @@ def test_any_input_same_result_or_same_error_as_spec(
     """On arbitrary, mostly inadmissible input: the same configuration or the same error."""
     expected = outcome(spec.step, x, a, v, boundary)
     for backend in BACKENDS:
-        assert outcome(impl.step, x, a, v, boundary, backend=backend) == expected
+        got = outcome(impl.step, x, a, v, boundary, backend=backend)
+        if got != expected:  # the one allowed difference: impl refuses what leaves int64
+            assert isinstance(expected, tuple) and all(isinstance(e, Fraction) for e in expected)
+            assert isinstance(got, tuple) and got[0] is spec.ModelError
+            assert "exceeds the int64 limit" in got[1]
 
 
 def one_line(err: pytest.ExceptionInfo[BaseException]) -> str:
