@@ -9,6 +9,7 @@ from collections.abc import Callable, Sequence
 
 from blank_traffic.impl.cli import add_arguments as add_random_arguments
 from blank_traffic.impl.cli import simulate_random
+from blank_traffic.proofs.cli import register as register_prove
 from blank_traffic.spec import HOLE, ModelError, orbit, parse, render
 
 Command = Callable[[argparse.Namespace], int]
@@ -60,7 +61,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 #: Further sub-commands: (name, function that fills its parser and sets ``run``).
-EXTENSIONS: list[tuple[str, Callable[[argparse.ArgumentParser], None]]] = []
+EXTENSIONS: list[tuple[str, Callable[[argparse.ArgumentParser], None]]] = [
+    ("prove", register_prove),
+]
 
 
 def main(argv: Sequence[str] | None = None) -> int:

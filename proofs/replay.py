@@ -1,0 +1,147 @@
+"""Counterexamples as the spec reads them, and their replay through the spec.
+
+A counterexample is a JSON object: ``config`` (the paper's notation, tokens separated by
+spaces; for the signed dynamics a list of ``[site, velocity]`` pairs, velocities as strings
+such as "-1/2"), ``a`` and ``v`` (strings), ``boundary``, and ``jam`` (``[n, m]``) where the
+claim is about a jam; ``steps`` where the claim is about the orbit up to a time.
+``replay(check_id, counterexample)`` is True when the spec confirms that the claim of the
+check fails there.  Nothing here uses z3: the spec alone decides.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from fractions import Fraction
+
+from blank_traffic.spec import (
+    Config,
+    basin_by_theorem,
+    is_admissible,
+    lifetime,
+    n_particles,
+    parse,
+    signed_admissible,
+    signed_step,
+    step,
+    travel,
+    w,
+    weight,
+)
+
+from .lifetimes import basin_corrected, basin_shifted
+from .verdicts import Counterexample
+
+
+def params(cx: Counterexample) -> tuple[Fraction, Fraction]:
+    return Fraction(cx["a"]), Fraction(cx["v"])
+
+
+def signed_particles(cx: Counterexample) -> tuple[tuple[int, Fraction], ...]:
+    return tuple((int(i), Fraction(x)) for i, x in cx["config"])
+
+
+def fails_adm(cx: Counterexample) -> bool:
+    """T x is not admissible (e:adm-pos) although x is."""
+    a, v = params(cx)
+    x = parse(cx["config"], a)
+    return is_admissible(x, v, cx["boundary"]) and not is_admissible(
+        step(x, a, v, cx["boundary"]), v, cx["boundary"]
+    )
+
+
+def fails_signed_adm(reading: str) -> Callable[[Counterexample], bool]:
+    """One step of the signed rules leaves (e:adm) or |x_i| <= v."""
+
+    def check(cx: Counterexample) -> bool:
+        a, v = params(cx)
+        x = signed_particles(cx)
+        return signed_admissible(x, v) and not signed_admissible(signed_step(x, a, v, reading), v)
+
+    return check
+
+
+def fails_signed_collision(reading: str) -> Callable[[Counterexample], bool]:
+    """One step of the signed rules puts two particles on one site or swaps two."""
+
+    def check(cx: Counterexample) -> bool:
+        a, v = params(cx)
+        x = signed_particles(cx)
+        sites = [i for i, _ in signed_step(x, a, v, reading)]
+        return signed_admissible(x, v) and any(
+            p >= q for p, q in zip(sites, sites[1:], strict=False)
+        )
+
+    return check
+
+
+def fails_vel_lim(cx: Counterexample) -> bool:
+    """Lemma 2.2: some neighbours i_- < i_+ and t <= steps with the gap at time t outside
+    [0, i_+ - i_- + w v]."""
+    a, v = params(cx)
+    x = parse(cx["config"], a)
+    sites = [i for i, xi in enumerate(x) if xi >= 0]
+    bound = w(0, a) * v
+    for t in range(1, int(cx["steps"]) + 1):
+        moved = travel(x, a, v, t, "line")
+        for r in range(len(sites) - 1):
+            gap = (sites[r + 1] + moved[r + 1]) - (sites[r] + moved[r])
+            if not 0 <= gap <= sites[r + 1] - sites[r] + bound:
+                return True
+    return False
+
+
+def jam_of(cx: Counterexample) -> tuple[Config, int, int, Fraction]:
+    a = Fraction(cx["a"])
+    n, m = cx["jam"]
+    return parse(cx["config"], a), int(n), int(m), a
+
+
+def fails_theorem_2_1(cx: Counterexample) -> bool:
+    """(e:life-time) tau(J) = W(BA(J)) with BA from (eq:life-time-h), (eq:life-cond) fails:
+    no such segment (k = -infinity) while the life-time is finite, or a different weight."""
+    x, n, m, a = jam_of(cx)
+    k = basin_by_theorem(x, n, m, a)
+    return k is None or lifetime(x, n, m, a) != weight(x, k, m, a)
+
+
+def fails_shifted(cx: Counterexample) -> bool:
+    x, n, m, a = jam_of(cx)
+    k = basin_shifted(x, n, m, a)
+    return k is None or lifetime(x, n, m, a) != weight(x, k, m, a)
+
+
+def fails_corrected(cx: Counterexample) -> bool:
+    x, n, m, a = jam_of(cx)
+    return lifetime(x, n, m, a) != weight(x, basin_corrected(x, n, m, a), m, a)
+
+
+def fails_theorem_4_1_count(cx: Counterexample) -> bool:
+    """The count of the proof of Theorem 4.1, N = W + [W/w] = w M + M, fails for the basin
+    x[k, m] of Theorem 2.1 of a jam led by a particle with velocity 0."""
+    x, n, m, a = jam_of(cx)
+    k = basin_by_theorem(x, n, m, a)
+    if k is None or x[m] != 0:
+        return False
+    length, count = m - k + 1, n_particles(x, k, m)
+    return length != w(0, a) * count + count
+
+
+REPLAYS: dict[str, Callable[[Counterexample], bool]] = {
+    "adm-preservation": fails_adm,
+    "signed-adm-preservation:literal": fails_signed_adm("literal"),
+    "signed-adm-preservation:figure": fails_signed_adm("figure"),
+    "signed-collision:literal": fails_signed_collision("literal"),
+    "signed-collision:figure": fails_signed_collision("figure"),
+    "vel-lim": fails_vel_lim,
+    "thm-2.1": fails_theorem_2_1,
+    "thm-2.1:a<1": fails_theorem_2_1,
+    "thm-2.1-corrected": fails_corrected,
+    "thm-2.1-shifted-cond": fails_shifted,
+    "thm-2.1-shifted-cond:a<1/2": fails_shifted,
+    "thm-4.1-count": fails_theorem_4_1_count,
+}
+
+
+def replay(check_id: str, cx: Counterexample) -> bool:
+    """True when the spec confirms the counterexample of ``check_id``."""
+    return REPLAYS[check_id](cx)
