@@ -18,7 +18,7 @@ from blank_traffic.spec.model import check_admissible, check_steps
 from blank_traffic.spec.params import RationalLike
 
 from .backend import Kernels, kernels
-from .units import INT64_MAX, Units, check_gaps, check_travel, units_for
+from .units import INT64_MAX, Units, check_gaps, check_int64, check_travel, units_for
 
 S = TypeVar("S", bound="Chain")
 
@@ -33,7 +33,8 @@ def int64_array(values: object, name: str) -> np.ndarray:
         raise ModelError(f"{name}: cannot read as integers ({err}); pass a 1-D int array") from None
     if array.ndim != 1 or (array.size and array.dtype.kind not in "iu"):
         raise ModelError(
-            f"{name} must be a 1-D array of integers, got shape {array.shape} of {array.dtype}"
+            f"{name} must be a 1-D array of integers within int64, got shape {array.shape} "
+            f"of {array.dtype}"
         )
     if array.dtype.kind == "u" and array.size and int(array.max()) > INT64_MAX:
         raise ModelError(f"{name}: an entry exceeds the int64 limit 2^63 - 1")
@@ -121,7 +122,7 @@ class Chain:
         vel = int64_array(velocities, "velocities")
         if check_whole(length, "length") > 2**62:
             raise ModelError(f"length = {length} exceeds 2^62; use a shorter ring or window")
-        check_whole(scale, "scale", least=1)
+        check_int64(check_whole(scale, "scale", least=1), "scale", "use a smaller scale")
         if len(pos) != len(vel):
             raise ModelError(
                 f"positions has {len(pos)} entries but velocities {len(vel)}; "

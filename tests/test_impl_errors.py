@@ -127,6 +127,7 @@ def test_inadmissible_batch_rows_are_named(backend: str) -> None:
         ([0.0, 1.0], [0, 0], 4, "1-D array of integers"),
         ([0, 1], [0], 4, "one velocity per particle"),
         ([[0, 1]], [[0, 0]], 4, "1-D array of integers"),
+        ([0, 1], [2**64, 0], 4, "1-D array of integers within int64"),
     ],
 )
 def test_from_arrays_refuses_inadmissible_arrays(
@@ -135,6 +136,12 @@ def test_from_arrays_refuses_inadmissible_arrays(
     with pytest.raises(spec.ModelError) as err:
         impl.Ring.from_arrays(positions, velocities, length, "1/2", 1)
     assert text in one_line(err)
+
+
+def test_from_arrays_refuses_a_scale_beyond_int64() -> None:
+    with pytest.raises(spec.ModelError) as err:
+        impl.Ring.from_arrays([0], [0], 4, "1/2", 1, scale=2**70)
+    assert one_line(err).startswith("scale = ")
 
 
 def test_from_arrays_on_the_line_lets_the_last_particle_run() -> None:
