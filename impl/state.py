@@ -13,7 +13,7 @@ from math import gcd
 from typing import TypeVar
 
 import numpy as np
-from blank_traffic.spec import HOLE, Config, ModelError, NotAdmissible, positive
+from blank_traffic.spec import HOLE, ClaimViolation, Config, ModelError, NotAdmissible, positive
 from blank_traffic.spec.model import check_admissible, check_steps
 from blank_traffic.spec.params import RationalLike
 
@@ -262,6 +262,10 @@ class Ring(Chain):
         if period < 0:
             raise ModelError(
                 f"max_steps: the orbit did not repeat within {cap} steps; raise max_steps"
+            )
+        if int(total) % self.length:
+            raise ClaimViolation(
+                f"over a period the particles covered {total}, not a multiple of L"
             )
         return Fraction(int(total), self.n_particles * int(period))
 
