@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+import io
 from fractions import Fraction
 
 import pytest
-from blank_traffic.impl.cli import random_state
+from blank_traffic.impl.cli import random_state, run_with_progress
 
 from blank_traffic import spec
 from blank_traffic.cli import main
@@ -57,3 +58,23 @@ def test_bad_random_input_is_one_line_and_status_2(
     assert main(["simulate", "--a", "1/2", *extra]) == 2
     err = capsys.readouterr().err
     assert text in err and err.count("\n") == 1
+
+
+class Terminal(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+def test_progress_bar_only_on_a_terminal_and_only_for_long_runs() -> None:
+    a, v = Fraction(1, 3), Fraction(1)
+    for stream, steps, shown in (
+        (Terminal(), 1000, True),
+        (io.StringIO(), 1000, False),
+        (Terminal(), 10, False),
+    ):
+        state = random_state(10_000, 30_000, a, v, "ring", seed=1)
+        run_with_progress(state, steps, stream)
+        assert state.time == steps and len(state.jams_per_step) == steps
+        text = stream.getvalue()
+        assert ("100% step 1000/1000" in text) is shown
+        assert (text.count("\r") == 100) is shown and (text == "") is not shown
