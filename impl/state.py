@@ -61,7 +61,7 @@ class Chain:
         self.length = length
         self.units = units
         self.time = 0
-        self.backend = backend
+        self.backend = kernels(backend).name if backend != "auto" else backend
         self._moved: list[np.ndarray] = []
         self._jams: list[np.ndarray] = []
         if self.ring:
@@ -120,7 +120,8 @@ class Chain:
         acc, vmax = positive(a, "a"), positive(v, "v")
         pos = int64_array(positions, "positions")
         vel = int64_array(velocities, "velocities")
-        if check_whole(length, "length") > 2**62:
+        length = check_whole(length, "length")
+        if length > 2**62:
             raise ModelError(f"length = {length} exceeds 2^62; use a shorter ring or window")
         check_int64(check_whole(scale, "scale", least=1), "scale", "use a smaller scale")
         if len(pos) != len(vel):
