@@ -41,13 +41,17 @@ MAX_VELOCITIES = (1, 2, 3, 4)
 def rationals(
     max_value: Fraction | int, max_denominator: int = 12, positive: bool = False
 ) -> st.SearchStrategy[Fraction]:
-    """Fractions n/d with 1 <= d <= ``max_denominator`` in [0, max_value] (or (0, ...])."""
+    """Fractions n/d with 1 <= d <= ``max_denominator`` in [0, max_value], or in
+    (0, max_value] when ``positive`` (then max_value >= 1/max_denominator is needed)."""
     top = Fraction(max_value)
+    least = 1 if positive else 0
+    if max_denominator < 1 or top < 0 or top * max_denominator < least:
+        raise ValueError(f"no rational n/d with d <= {max_denominator} lies in the range")
 
     @st.composite
     def build(draw: st.DrawFn) -> Fraction:
-        d = draw(st.integers(1, max_denominator))
-        n = draw(st.integers(1 if positive else 0, max(1 if positive else 0, floor(top * d))))
+        d = draw(st.integers(max(1, -(-least // top)) if positive else 1, max_denominator))
+        n = draw(st.integers(least, floor(top * d)))
         return Fraction(n, d)
 
     return build()
