@@ -4,14 +4,14 @@ decide it.  Expected verdicts and bounds are recorded in proofs/manifest.json.""
 from __future__ import annotations
 
 from . import algebra, dynamics, lifetimes
-from .verdicts import PROVED, Budget, Check, Outcome
+from .verdicts import PROVED, REFUTED, Budget, Check, Outcome
 
 Z = "all of Z by locality"
 
 #: Window lengths (sites) per w = ceil(1/a) for Theorem 2.1 and its correction.
 THEOREM_SEARCH = {1: 4, 2: 4, 3: 4, 4: 4}
 THEOREM_SEARCH_BELOW_1 = {2: 4, 3: 4, 4: 4}
-CORRECTED = {1: 8, 2: 8, 3: 7, 4: 6}
+CORRECTED = {1: 8, 2: 8, 3: 7, 4: 6, 5: 5}
 SHIFTED = {1: 8, 2: 8}
 SHIFTED_BELOW_HALF = {3: 4, 4: 4}
 
@@ -26,6 +26,17 @@ def sharp_mass(budget: Budget) -> Outcome:
     attained = abs(n_particles(step(x, 1, 1, "line"), 1, 1) - n_particles(x, 1, 1)) == 1
     outcome = dynamics.mass_conservation(1)(budget)
     if outcome.verdict == PROVED and not attained:
+        return Outcome("unknown")
+    return outcome
+
+
+def signed_mass(budget: Budget) -> Outcome:
+    """(eq:mass-cons) with velocities of both signs (the footnote's setting), figure reading:
+    the constant 2 holds on the windows checked, and 2 is attained (the constant 1 is
+    refuted there, so the footnote is right that 1 would not do)."""
+    outcome = dynamics.signed_mass_conservation("figure", 2, 6)(budget)
+    attained = dynamics.signed_mass_conservation("figure", 1, 2)(budget)
+    if attained.verdict != REFUTED or attained.counterexample is None:
         return Outcome("unknown")
     return outcome
 
@@ -80,6 +91,13 @@ CHECKS: tuple[Check, ...] = (
         sharp_mass,
     ),
     Check(
+        "mass-conservation:signed",
+        "(eq:mass-cons), footnote: velocities of both signs",
+        "signed configurations, figure reading, segments [lo, hi], real a > 0, v in {1, 2, 3}",
+        "windows of 1-6 particles, sites symbolic; 2 attained",
+        signed_mass,
+    ),
+    Check(
         "vel-lim",
         "Lemma 2.2 (l:vel-lim)",
         "line windows, real velocities, v in {1, 2, 3}, a with ceil(1/a) <= 3",
@@ -117,8 +135,8 @@ CHECKS: tuple[Check, ...] = (
     Check(
         "thm-2.1-corrected",
         "Theorem 2.1 corrected: (eq:life-cond) replaced by late arrival (ERRATA-notes)",
-        "jams ending a line window, v = 1, real velocities, real a in [1/4, 1]",
-        "windows <= 8 sites for a >= 1/2, <= 7 for 1/3 <= a < 1/2, <= 6 for 1/4 <= a < 1/3",
+        "jams ending a line window, v = 1, real velocities, real a in [1/5, 1]",
+        "windows <= 8 sites for a >= 1/2, <= 7 for a >= 1/3, <= 6 for a >= 1/4, <= 5 for a >= 1/5",
         lifetimes.theorem_2_1(CORRECTED, claim="corrected", nice=False),
     ),
     Check(

@@ -199,3 +199,29 @@ def vel_lim(vs: tuple[int, ...], corrected: bool, sizes: int, steps: int, w_max:
         return search(budget, cases, query, witness, BOUNDED)
 
     return run
+
+
+def signed_mass_conservation(reading: str, constant: int, max_size: int):
+    def run(budget: Budget) -> Outcome:
+        """(eq:mass-cons) in the setting of its footnote, velocities of both signs: one step
+        of the signed rules under ``reading`` changes N_p of a segment [lo, hi] by at most
+        ``constant``.  Bounded: windows of 1..``max_size`` particles, sites and the segment
+        symbolic, real a > 0, v in {1, 2, 3}."""
+
+        def query(case: tuple[int, int]) -> list[z3.BoolRef]:
+            v, size = case
+            win, a = enc.fresh_window(size), z3.Real("a")
+            lo, hi = z3.Int("lo"), z3.Int("hi")
+            new = [s for s, _ in enc.signed_step_window(win, a, v, reading)]
+            diff = interval_count(new, lo, hi) - interval_count([s for s, _ in win], lo, hi)
+            facts = [a > 0, enc.signed_adm(win, v), lo <= hi]
+            return facts + [z3.Or(diff > constant, diff < -constant)]
+
+        def witness(case: tuple[int, int], model: z3.ModelRef):
+            v, size = case
+            return signed_witness((v, size, False), model)
+
+        cases = [(v, size) for v in VS for size in range(1, max_size + 1)]
+        return search(budget, cases, query, witness, BOUNDED)
+
+    return run

@@ -88,6 +88,26 @@ def test_signed_literal_witnesses() -> None:
     assert not replay("signed-adm-preservation:figure", cx)
 
 
+def test_signed_rule_variants() -> None:
+    """ERRATA-notes P1: truncation and the minus sign of (e:adm-cor2) are both needed."""
+    no_minus = spec.Rules(truncate=True, correct_always=True, negate_cor2=False)
+    after = spec.signed_step(((0, 1), (6, -1)), "1/2", 1, no_minus)
+    assert after == ((1, 1), (5, 2))
+    assert not spec.signed_admissible(after, 1)
+
+
+def test_signed_mass_constant_two_is_attained() -> None:
+    x = ((-1, Fraction(-1)), (0, Fraction(1)))
+    after = spec.signed_step(x, 1, 1, "figure")
+    inside = [sum(1 for i, _ in c if -1 <= i <= 0) for c in (x, after)]
+    assert inside == [2, 0]
+
+
+def test_num_part_needs_a_jam_leader() -> None:
+    x = spec.parse("1", "1/2")
+    assert spec.n_particles(x, 0, 0) == 1 and spec.weight(x, 0, 0, "1/2") == 0
+
+
 def test_vel_lim_witness_v2() -> None:
     """0 . . . . 2 with a = 1, v = 2: the gap grows from 5 to 8 > 5 + w v = 7."""
     cx = {"config": "0 . . . . 2", "a": "1", "v": "2", "boundary": "line", "steps": 3}
@@ -100,7 +120,8 @@ def test_theorem_4_1_count_witness() -> None:
     assert spec.basin_by_theorem(x, 1, 1, "1/2") == 0
     assert spec.lifetime(x, 1, 1, "1/2") == spec.weight(x, 0, 1, "1/2") == 2
     # N = 2 sites, M = 1 particle, w = 2: w M + M = 3
-    assert replay("thm-4.1-count", BY_ID["thm-4.1-count"].run(Budget(10)).counterexample or {})
+    cx = {"config": ". 0", "a": "1/2", "v": "1", "boundary": "line", "jam": [1, 1]}
+    assert replay("thm-4.1-count", cx)
 
 
 # --- the checks can fail -----------------------------------------------------------------------
