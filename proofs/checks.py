@@ -11,6 +11,7 @@ Z = "all of Z by locality"
 #: Window lengths (sites) per w = ceil(1/a) for Theorem 2.1 and its correction.
 THEOREM_SEARCH = {1: 4, 2: 4, 3: 4, 4: 4}
 THEOREM_SEARCH_BELOW_1 = {2: 4, 3: 4, 4: 4}
+THEOREM_SEARCH_BELOW_HALF = {3: 4, 4: 4}
 CORRECTED = {1: 8, 2: 8, 3: 7, 4: 6, 5: 5}
 SHIFTED = {1: 8, 2: 8}
 SHIFTED_BELOW_HALF = {3: 4, 4: 4}
@@ -131,6 +132,13 @@ CHECKS: tuple[Check, ...] = (
         "jams ending a line window, v = 1, real velocities, real a in [1/4, 1)",
         "windows <= 4 sites, ceil(1/a) in 2..4",
         lifetimes.theorem_2_1(THEOREM_SEARCH_BELOW_1),
+    ),
+    Check(
+        "thm-2.1:a<1/2",
+        "Theorem 2.1 (t:life-time) for a < 1/2",
+        "jams ending a line window, v = 1, real velocities, real a in [1/4, 1/2)",
+        "windows <= 4 sites, ceil(1/a) in 3..4",
+        lifetimes.theorem_2_1(THEOREM_SEARCH_BELOW_HALF),
     ),
     Check(
         "thm-2.1-corrected",

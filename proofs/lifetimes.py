@@ -5,6 +5,12 @@ spec.basin_by_theorem reads them, and the corrected basin of ``basin_corrected``
 The setting is the theorem's: v = 1, 0 < a <= 1, a configuration on the line whose
 particles lie in a window of sites 0..m and whose jam ends at the last site m.  ``w`` is
 fixed per query (a in [1/w, 1/(w-1)), or a = 1 for w = 1), so every term is linear.
+
+The jam ending the window loses nothing: right of a jam x[n, m] there is a hole or a
+particle with velocity 1 (e:jam-def2), which leaves m + 1 in the first step; particles
+move only to the right, so from then on the leader always has room >= 1 = v and nothing
+right of m changes the life-time or the weights.  What is bounded is the left: every
+particle lies in the window, the sites left of it are holes.
 """
 
 from __future__ import annotations

@@ -135,6 +135,7 @@ REPLAYS: dict[str, Callable[[Counterexample], bool]] = {
     "vel-lim": fails_vel_lim,
     "thm-2.1": fails_theorem_2_1,
     "thm-2.1:a<1": fails_theorem_2_1,
+    "thm-2.1:a<1/2": fails_theorem_2_1,
     "thm-2.1-corrected": fails_corrected,
     "thm-2.1-shifted-cond": fails_shifted,
     "thm-2.1-shifted-cond:a<1/2": fails_shifted,

@@ -23,6 +23,7 @@ def test_manifest_lists_every_check_with_its_bound() -> None:
         assert entry["verdict"] in VERDICTS
         assert entry["bound"] == check.bound
         assert entry["label"] == check.label
+        assert entry["domain"] == check.domain
         assert (entry["counterexample"] is not None) == (entry["verdict"] == "refuted")
 
 
