@@ -9,7 +9,7 @@ import sympy as sp
 import z3
 from blank_traffic.spec import parse
 
-from .verdicts import PROVED, REFUTED, Budget, Outcome, solve
+from .verdicts import PROVED, REFUTED, UNKNOWN, Budget, Outcome, solve
 from .witness import line_example
 
 
@@ -25,17 +25,17 @@ def num_part(budget: Budget) -> Outcome:
     n, c, w = sp.symbols("N c w", integer=True, positive=True)
     reduced = sp.simplify(sp.ceiling((w * n + c) / w) - (n + 1))
     if sp.simplify(reduced - (sp.ceiling(c / w) - 1)) != 0:
-        return Outcome(REFUTED if reduced.is_nonzero else "unknown")
+        return Outcome(UNKNOWN)
     u, z, x, a = z3.Reals("u z x a")
     premises = [a > 0, 0 <= x, x < 1, u * a == 1 - x, z * a == 1]
     facts = premises + [z3.Not(z3.And(u > 0, u <= z))]
     result, _ = solve(budget, facts)
     if result != z3.unsat:
-        return Outcome("unknown")
+        return Outcome(UNKNOWN)
     y = z3.Real("y")
     ceil_y = -z3.ToInt(-y)
     result, _ = solve(budget, [y > 0, y <= 1, ceil_y != 1])
-    return Outcome(PROVED if result == z3.unsat else "unknown")
+    return Outcome(PROVED if result == z3.unsat else UNKNOWN)
 
 
 def fd_branches(budget: Budget) -> Outcome:
@@ -55,7 +55,7 @@ def fd_branches(budget: Budget) -> Outcome:
         sp.simplify(lower.subs(rho, gamma1) - v) == 0,
         bool(sp.factor(sp.simplify(gamma2 - gamma1)).is_nonnegative),
     ]
-    return Outcome(PROVED if all(facts) else REFUTED)
+    return Outcome(PROVED if all(facts) else UNKNOWN)
 
 
 #: A jam led by a particle of velocity 0 whose basin by Theorem 2.1 is x[0, 1].

@@ -4,7 +4,7 @@ decide it.  Expected verdicts and bounds are recorded in proofs/manifest.json.""
 from __future__ import annotations
 
 from . import algebra, dynamics, lifetimes
-from .verdicts import PROVED, REFUTED, Budget, Check, Outcome
+from .verdicts import PROVED, REFUTED, UNKNOWN, Budget, Check, Outcome
 
 Z = "all of Z by locality"
 
@@ -27,7 +27,7 @@ def sharp_mass(budget: Budget) -> Outcome:
     attained = abs(n_particles(step(x, 1, 1, "line"), 1, 1) - n_particles(x, 1, 1)) == 1
     outcome = dynamics.mass_conservation(1)(budget)
     if outcome.verdict == PROVED and not attained:
-        return Outcome("unknown")
+        return Outcome(UNKNOWN)
     return outcome
 
 
@@ -38,7 +38,7 @@ def signed_mass(budget: Budget) -> Outcome:
     outcome = dynamics.signed_mass_conservation("figure", 2, 6)(budget)
     attained = dynamics.signed_mass_conservation("figure", 1, 2)(budget)
     if attained.verdict != REFUTED or attained.counterexample is None:
-        return Outcome("unknown")
+        return Outcome(UNKNOWN)
     return outcome
 
 

@@ -19,8 +19,7 @@ from fractions import Fraction
 import z3
 from blank_traffic.spec import RULES, Rules
 
-Int = z3.ArithRef
-Real = z3.ArithRef
+#: Particles in site order: (site, velocity), a z3 integer and a z3 real each.
 Window = list[tuple[z3.ArithRef, z3.ArithRef]]
 
 

@@ -139,10 +139,22 @@ def test_lifetime_and_basin_encodings_are_the_spec() -> None:
         assert z3.is_true(z3.simplify(found)) == (k is not None)
         if k is not None:
             assert enc.as_fraction(basin_weight) == spec.weight(x, k, m, a)
+        found, basin_weight = lt.theorem_basin_weight(win, m, acc, w, "shifted")
+        k = lt.basin_shifted(x, n, m, a)
+        assert z3.is_true(z3.simplify(found)) == (k is not None)
+        if k is not None:
+            assert enc.as_fraction(basin_weight) == spec.weight(x, k, m, a)
         corrected = lt.basin_corrected(x, n, m, a)
         assert enc.as_fraction(lt.corrected_basin_weight(win, m, acc, w)) == spec.weight(
             x, corrected, m, a
         )
+
+
+def test_a_range_is_ceil_of_one_over_a() -> None:
+    for a in [Fraction(p, q) for q in range(1, 9) for p in range(1, q + 1)]:
+        for w in range(1, 10):
+            holds = z3.is_true(z3.simplify(lt.a_range(enc.real(a), w)))
+            assert holds == (ceil(1 / a) == w), (a, w)
 
 
 def test_short_horizon_sees_an_unfinished_jam() -> None:
