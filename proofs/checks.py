@@ -142,7 +142,7 @@ CHECKS: tuple[Check, ...] = (
     ),
     Check(
         "thm-2.1-corrected",
-        "Theorem 2.1 corrected: (eq:life-cond) replaced by late arrival (ERRATA-notes)",
+        "Theorem 2.1 corrected: basin from late arrival, not (eq:life-time-h), (eq:life-cond)",
         "jams ending a line window, v = 1, real velocities, real a in [1/5, 1]",
         "windows <= 8 sites for a >= 1/2, <= 7 for a >= 1/3, <= 6 for a >= 1/4, <= 5 for a >= 1/5",
         lifetimes.theorem_2_1(CORRECTED, claim="corrected", nice=False),
