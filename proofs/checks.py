@@ -12,7 +12,7 @@ Z = "all of Z by locality"
 THEOREM_SEARCH = {1: 4, 2: 4, 3: 4, 4: 4}
 THEOREM_SEARCH_BELOW_1 = {2: 4, 3: 4, 4: 4}
 THEOREM_SEARCH_BELOW_HALF = {3: 4, 4: 4}
-CORRECTED = {1: 8, 2: 8, 3: 7, 4: 6, 5: 5}
+CORRECTED = {1: 8, 2: 8, 3: 8, 4: 6, 5: 5}
 SHIFTED = {1: 8, 2: 8}
 SHIFTED_BELOW_HALF = {3: 4, 4: 4}
 
@@ -144,7 +144,7 @@ CHECKS: tuple[Check, ...] = (
         "thm-2.1-corrected",
         "Theorem 2.1 corrected: basin from late arrival, not (eq:life-time-h), (eq:life-cond)",
         "jams ending a line window, v = 1, real velocities, real a in [1/5, 1]",
-        "windows <= 8 sites for a >= 1/2, <= 7 for a >= 1/3, <= 6 for a >= 1/4, <= 5 for a >= 1/5",
+        "windows <= 8 sites for a >= 1/3, <= 6 for a >= 1/4, <= 5 for a >= 1/5",
         lifetimes.theorem_2_1(CORRECTED, claim="corrected", nice=False),
     ),
     Check(

@@ -215,15 +215,17 @@ def theorem_query(claim: str):
 
 
 def theorem_cases(lengths: dict[int, int], nice: bool) -> list[tuple[int, int, int, bool]]:
-    """(window length, w, particles, nice): shortest windows first, the last site occupied;
-    with ``nice`` (a search for a refutation) each case is first tried with a = 1/w and
-    velocities multiples of a, so that a witness reads like the paper's figures."""
+    """(window length, w, particles, nice), the last site occupied.  With ``nice`` (a search
+    for a refutation) shortest windows come first, for a minimal witness, and each case is
+    first tried with a = 1/w and velocities multiples of a, so that a witness reads like the
+    paper's figures.  Without it only the longest window of each w is queried: its
+    symbolic sites already cover every shorter window, shifted to end at the same site."""
     top = max(lengths.values())
     return [
         (length, w, size, first)
         for length in range(1, top + 1)
         for w, longest in sorted(lengths.items())
-        if length <= longest
+        if length == longest or (nice and length < longest)
         for size in range(1, length + 1)
         for first in ((True, False) if nice else (False,))
     ]
