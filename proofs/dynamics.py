@@ -25,9 +25,16 @@ VS = (1, 2, 3)
 
 
 def nonneg_witness(win: enc.Window, model: z3.ModelRef, a: z3.ArithRef, v: int, **extra):
+    """The window of a model as a line configuration from site 0 (T commutes with shifts)."""
     parts = enc.evaluate(win, model)
+    first = parts[0][0]
     acc = enc.as_fraction(model.eval(a, model_completion=True))
-    return line_example(line_config(parts), acc, v, **extra)
+    return line_example(line_config([(i - first, x) for i, x in parts]), acc, v, **extra)
+
+
+def window_witness(case: tuple[int, int], model: z3.ModelRef):
+    v, size = case
+    return nonneg_witness(enc.fresh_window(size), model, z3.Real("a"), v)
 
 
 def adm_preservation(budget: Budget) -> Outcome:
@@ -45,7 +52,7 @@ def adm_preservation(budget: Budget) -> Outcome:
         return [a > 0, enc.adm_pos(win, v), z3.Not(enc.adm_pos(enc.step_window(win, a, v), v))]
 
     cases = list(product(VS, (1, 2, 3)))
-    return search(budget, cases, query, lambda c, m: {}, PROVED)
+    return search(budget, cases, query, window_witness, PROVED)
 
 
 def order_and_collision(budget: Budget) -> Outcome:
@@ -54,12 +61,13 @@ def order_and_collision(budget: Budget) -> Outcome:
     Window: the two neighbours; strict monotonicity on every pair of neighbours is
     injectivity and order on all of Z."""
 
-    def query(v: int) -> list[z3.BoolRef]:
-        win = enc.fresh_window(2)
+    def query(case: tuple[int, int]) -> list[z3.BoolRef]:
+        v, size = case
+        win, a = enc.fresh_window(size), z3.Real("a")
         new = enc.sigma_sites(win, v)
-        return [enc.adm_pos(win, v), z3.Not(new[0] < new[1])]
+        return [a > 0, enc.adm_pos(win, v), z3.Not(new[0] < new[1])]
 
-    return search(budget, VS, query, lambda c, m: {}, PROVED)
+    return search(budget, [(v, 2) for v in VS], query, window_witness, PROVED)
 
 
 def signed_cases(max_size: int) -> list[tuple[int, int, bool]]:

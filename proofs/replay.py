@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from fractions import Fraction
+from math import floor
 
 from blank_traffic.spec import (
     Config,
@@ -46,6 +47,17 @@ def fails_adm(cx: Counterexample) -> bool:
     x = parse(cx["config"], a)
     return is_admissible(x, v, cx["boundary"]) and not is_admissible(
         step(x, a, v, cx["boundary"]), v, cx["boundary"]
+    )
+
+
+def fails_order(cx: Counterexample) -> bool:
+    """sigma puts two particles on one site or swaps two (spec.sigma would raise)."""
+    a, v = params(cx)
+    x = parse(cx["config"], a)
+    sites = [i for i, xi in enumerate(x) if xi >= 0]
+    moved = [i + floor(x[i]) for i in sites]
+    return is_admissible(x, v, "line") and any(
+        p >= q for p, q in zip(moved, moved[1:], strict=False)
     )
 
 
@@ -128,6 +140,7 @@ def fails_theorem_4_1_count(cx: Counterexample) -> bool:
 
 REPLAYS: dict[str, Callable[[Counterexample], bool]] = {
     "adm-preservation": fails_adm,
+    "order-and-collision": fails_order,
     "signed-adm-preservation:literal": fails_signed_adm("literal"),
     "signed-adm-preservation:figure": fails_signed_adm("figure"),
     "signed-collision:literal": fails_signed_collision("literal"),

@@ -147,6 +147,14 @@ def test_a_mutant_of_A_is_refuted() -> None:
     assert search(Budget(30), [2], query, lambda c, m: {}, PROVED).verdict == REFUTED
 
 
+def test_replays_of_the_proved_claims_reject_good_inputs() -> None:
+    """A proved check has nothing to replay; its replay says no on admissible inputs."""
+    for config in ["0 1 . . 1 .", "1 . a 0 . 1", "0 0 0 a"]:
+        cx = {"config": config, "a": "1/2", "v": "1", "boundary": "line"}
+        assert not replay("adm-preservation", cx)
+        assert not replay("order-and-collision", cx)
+
+
 def test_figure_without_the_minus_sign_is_refuted() -> None:
     variant = spec.Rules(truncate=True, correct_always=True, negate_cor2=False)
     outcome = dynamics.signed_adm_preservation(variant)(Budget(30))  # type: ignore[arg-type]
