@@ -109,23 +109,22 @@ LIFE_COND = {"printed": {1: 1, 2: 2}, "shifted": {1: 1, 2: 0}}
 
 def theorem_basin_weight(
     window: Window, m: int, a: z3.ArithRef, w: int, cond: str = "printed"
-) -> tuple[z3.BoolRef, z3.ArithRef]:
-    """(found, W(BA)): spec.basin_by_theorem, i.e. the largest k <= n with
+) -> z3.ArithRef:
+    """W(BA) as spec.lifetime_by_theorem: BA = x[k, m] for the largest k <= n with
     (eq:life-time-h) N_h(x[k, m]) + 1 = W(x[k, m]) and (eq:life-cond) x_{k-i} < 1 - i a,
-    i = 1, 2, searched down to -(W(x[0, m]) + 1) as the spec does; ``found`` is False for
-    k = -infinity.  ``cond="shifted"``: the condition of ``basin_shifted`` instead."""
+    i = 1, 2, searched down to -(W(x[0, m]) + 1) as the spec does; for k = -infinity BA is
+    the whole left tail (the footnote), of weight W(x[0, m]) on the line.
+    ``cond="shifted"``: the condition of ``basin_shifted`` instead."""
     multiple = LIFE_COND[cond]
     n = jam_start(window)
     _, whole = segment_terms(window, 0, m, a, w)
-    found: z3.BoolRef = z3.BoolVal(False)
-    basin_weight: z3.ArithRef = z3.IntVal(0)
+    basin_weight: z3.ArithRef = whole
     for k in range(-(w * len(window) + 1), m + 1):  # ascending: the last If wins (largest k)
         holes, weight_k = segment_terms(window, k, m, a, w)
         life_cond = [value_at(window, k - i) < 1 - multiple[i] * a for i in (1, 2)]
         valid = z3.And(k <= n, k >= -(whole + 1), holes + 1 == weight_k, *life_cond)
-        found = z3.Or(found, valid)
         basin_weight = z3.If(valid, weight_k, basin_weight)
-    return found, basin_weight
+    return basin_weight
 
 
 def corrected_basin_weight(window: Window, m: int, a: z3.ArithRef, w: int) -> z3.ArithRef:
@@ -206,8 +205,8 @@ def theorem_query(claim: str):
             facts += [z3.ToReal(z3.Int(f"steps{k}")) == x * w for k, (_, x) in enumerate(win)]
         if claim in LIFE_COND:
             life, ended = lifetime_terms(win, a, w * length)
-            found, basin_weight = theorem_basin_weight(win, m, a, w, claim)
-            return facts + [z3.Not(z3.And(ended, found, life == basin_weight))]
+            basin_weight = theorem_basin_weight(win, m, a, w, claim)
+            return facts + [z3.Not(z3.And(ended, life == basin_weight))]
         life, ended = lifetime_terms(win, a, w * size)
         return facts + [z3.Not(z3.And(ended, life == corrected_basin_weight(win, m, a, w)))]
 

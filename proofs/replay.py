@@ -19,6 +19,7 @@ from blank_traffic.spec import (
     basin_by_theorem,
     is_admissible,
     lifetime,
+    lifetime_by_theorem,
     n_particles,
     parse,
     signed_admissible,
@@ -109,17 +110,16 @@ def jam_of(cx: Counterexample) -> tuple[Config, int, int, Fraction]:
 
 
 def fails_theorem_2_1(cx: Counterexample) -> bool:
-    """(e:life-time) tau(J) = W(BA(J)) with BA from (eq:life-time-h), (eq:life-cond) fails:
-    no such segment (k = -infinity) while the life-time is finite, or a different weight."""
+    """(e:life-time) tau(J) = W(BA(J)) fails, with BA from (eq:life-time-h), (eq:life-cond)
+    (for k = -infinity the whole left tail, spec.lifetime_by_theorem)."""
     x, n, m, a = jam_of(cx)
-    k = basin_by_theorem(x, n, m, a)
-    return k is None or lifetime(x, n, m, a) != weight(x, k, m, a)
+    return lifetime(x, n, m, a) != lifetime_by_theorem(x, n, m, a)
 
 
 def fails_shifted(cx: Counterexample) -> bool:
     x, n, m, a = jam_of(cx)
     k = basin_shifted(x, n, m, a)
-    return k is None or lifetime(x, n, m, a) != weight(x, k, m, a)
+    return lifetime(x, n, m, a) != weight(x, min(n, 0) if k is None else k, m, a)
 
 
 def fails_corrected(cx: Counterexample) -> bool:

@@ -134,16 +134,11 @@ def test_lifetime_and_basin_encodings_are_the_spec() -> None:
         assert enc.as_fraction(life) == spec.lifetime(x, n, m, a)
         assert z3.is_true(z3.simplify(lt.jam_window(win, m)))
         assert enc.as_fraction(lt.jam_start(win)) == n
-        found, basin_weight = lt.theorem_basin_weight(win, m, acc, w)
-        k = spec.basin_by_theorem(x, n, m, a)
-        assert z3.is_true(z3.simplify(found)) == (k is not None)
-        if k is not None:
-            assert enc.as_fraction(basin_weight) == spec.weight(x, k, m, a)
-        found, basin_weight = lt.theorem_basin_weight(win, m, acc, w, "shifted")
+        basin_weight = lt.theorem_basin_weight(win, m, acc, w)
+        assert enc.as_fraction(basin_weight) == spec.lifetime_by_theorem(x, n, m, a)
+        basin_weight = lt.theorem_basin_weight(win, m, acc, w, "shifted")
         k = lt.basin_shifted(x, n, m, a)
-        assert z3.is_true(z3.simplify(found)) == (k is not None)
-        if k is not None:
-            assert enc.as_fraction(basin_weight) == spec.weight(x, k, m, a)
+        assert enc.as_fraction(basin_weight) == spec.weight(x, min(n, 0) if k is None else k, m, a)
         corrected = lt.basin_corrected(x, n, m, a)
         assert enc.as_fraction(lt.corrected_basin_weight(win, m, acc, w)) == spec.weight(
             x, corrected, m, a

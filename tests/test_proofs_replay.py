@@ -57,7 +57,7 @@ def test_every_refuted_check_has_a_replay() -> None:
 
 THEOREM_2_1_WITNESSES = [
     # (config, a, jam, life-time, what basin_by_theorem gives)
-    ("0", "1", (0, 0), 1, None),  # a = 1: (eq:life-cond) with i = 2 is impossible
+    ("0 . 0", "1", (2, 2), 1, None),  # a = 1: (eq:life-cond), i = 2, is impossible, BA = tail
     ("0 . a", "1/2", (2, 2), 1, -1),  # 1/2 <= a < 1: (eq:life-cond) rejects k = 2
     ("2/3 . 2/3", "1/3", (2, 2), 1, -2),  # a < 1/2: (eq:life-cond) rejects k = 2
     ("0 . 0", "1/3", (2, 2), 3, -4),  # a < 1/2: (eq:life-time-h) fails at every k near m
