@@ -162,7 +162,7 @@ def basin_shifted(x: Config, n: int, m: int, a: Fraction) -> int | None:
 def basin_corrected(x: Config, n: int, m: int, a: Fraction) -> int:
     """Corrected Theorem 2.1 (v = 1, 0 < a <= 1), the basin's first site: the largest
     particle site k <= n such that the nearest particle q < k, if any, arrives too late,
-    N_h(x[q, m]) + w(x_q) > W(x[k, m]).  Then tau(J) = W(x[k, m]) (proofs/ERRATA-notes.md).
+    N_h(x[q, m]) + w(x_q) > W(x[k, m]).  Then tau(J) = W(x[k, m]) (docs/ERRATA.md, E7).
 
     N_h(x[q, m]) + w(x_q) is the step at which q, driving freely, reaches the site behind
     the particles of x[k, m]; W(x[k, m]) is the step at which the last of them leaves."""

@@ -7,11 +7,13 @@ import itertools
 from fractions import Fraction
 
 import pytest
+from blank_traffic.proofs.lifetimes import basin_corrected
 from blank_traffic.spec import (
     HOLE,
     basin_by_dynamics,
     basin_by_theorem,
     fundamental_diagram,
+    is_admissible,
     jam_history,
     jams,
     lifetime,
@@ -115,3 +117,27 @@ def test_e9_indicator_term_contributes_nothing_outside() -> None:
     assert fundamental_diagram(Fraction(1, 10), HALF) == {1}
     assert fundamental_diagram(Fraction(2, 5), HALF) == {Fraction(3, 4), 1}
     assert fundamental_diagram(Fraction(2, 3), HALF) == {Fraction(1, 4)}
+
+
+def small_windows(a: Fraction, size: int) -> list[tuple[Fraction, ...]]:
+    """Every admissible line window of ``size`` sites with velocities 0, a, 1 - a, 1/2, 1."""
+    values = sorted({Fraction(0), a, 1 - a, HALF, Fraction(1)})
+    out = []
+    for pattern in itertools.product([HOLE, *values], repeat=size):
+        if is_admissible(pattern, 1, "line"):
+            out.append(tuple(pattern))
+    return out
+
+
+@pytest.mark.parametrize("a", [HALF, THIRD, Fraction(1)])
+def test_corrected_theorem_2_1_on_every_small_window(a: Fraction) -> None:
+    """E7: the corrected Theorem 2.1 (``basin_corrected``) gives the life-time of every jam
+    of every admissible window of 1..5 sites with the velocities of ``small_windows``; the
+    theorem as printed does not."""
+    printed_wrong = 0
+    for size in range(1, 6):
+        for x in small_windows(a, size):
+            for n, m in jams(x):
+                assert weight(x, basin_corrected(x, n, m, a), m, a) == lifetime(x, n, m, a)
+                printed_wrong += lifetime_by_theorem(x, n, m, a) != lifetime(x, n, m, a)
+    assert printed_wrong > 0

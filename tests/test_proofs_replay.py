@@ -1,5 +1,5 @@
 """Every counterexample is replayed by the spec: those recorded in proofs/manifest.json,
-those the quick checks find afresh, and the minimal witnesses of proofs/ERRATA-notes.md.
+those the quick checks find afresh, and the minimal witnesses of docs/ERRATA.md.
 Mutants show that the checks can fail."""
 
 from __future__ import annotations
@@ -53,7 +53,7 @@ def test_every_refuted_check_has_a_replay() -> None:
     assert set(QUICK_REFUTED) <= {e["id"] for e in REFUTED_IN_MANIFEST}
 
 
-# --- the minimal witnesses of ERRATA-notes.md ------------------------------------------------
+# --- the minimal witnesses of docs/ERRATA.md --------------------------------------------------
 
 THEOREM_2_1_WITNESSES = [
     # (config, a, jam, life-time, what basin_by_theorem gives)
@@ -91,7 +91,7 @@ def test_signed_literal_witnesses() -> None:
 
 
 def test_signed_rule_variants() -> None:
-    """ERRATA-notes P1: truncation and the minus sign of (e:adm-cor2) are both needed."""
+    """docs/ERRATA.md, E4: truncation and the minus sign of (e:adm-cor2) are both needed."""
     no_minus = spec.Rules(truncate=True, correct_always=True, negate_cor2=False)
     after = spec.signed_step(((0, 1), (6, -1)), "1/2", 1, no_minus)
     assert after == ((1, 1), (5, 2))
