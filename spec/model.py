@@ -27,13 +27,18 @@ def check_boundary(boundary: str) -> str:
 
 def as_config(x: Sequence[object]) -> Config:
     """Entries as exact Fractions: -1 (a hole) or a velocity >= 0 (Section 1)."""
-    if isinstance(x, str):
-        raise ModelError("a configuration is a sequence of velocities; use parse(text, a) for text")
-    config = tuple(to_fraction(xi, f"site {i}") for i, xi in enumerate(x))
+    config = exact_entries(x)
     for i, xi in enumerate(config):
         if xi < 0 and xi != HOLE:
             raise ModelError(f"site {i}: entry {xi} is neither a hole (-1) nor a velocity >= 0")
     return config
+
+
+def exact_entries(x: Sequence[object]) -> Config:
+    """The entries as exact Fractions, whatever their sign (admissibility judges them)."""
+    if isinstance(x, str):
+        raise ModelError("a configuration is a sequence of velocities; use parse(text, a) for text")
+    return tuple(to_fraction(xi, f"site {i}") for i, xi in enumerate(x))
 
 
 def particle_sites(x: Config) -> list[int]:
@@ -65,8 +70,8 @@ def admissibility_violation(x: Config, v: Fraction, boundary: str) -> tuple[int,
     for i, nxt in next_sites(x, boundary).items():
         if nxt is not None and not i + x[i] < nxt:
             return i, (
-                f"velocity {x[i]} but the next particle is at site {nxt}; an admissible "
-                f"velocity there is < {nxt - i}"
+                f"velocity {x[i]} but the next particle is at site {nxt % len(x)}; an "
+                f"admissible velocity there is < {nxt - i}"
             )
     return None
 
@@ -74,13 +79,13 @@ def admissibility_violation(x: Config, v: Fraction, boundary: str) -> tuple[int,
 def is_admissible(x: Sequence[object], v: RationalLike = 1, boundary: str = "ring") -> bool:
     """(e:adm-pos): i_- + x_{i_-} < i_+ for every i, and x_i in [0, v] or -1."""
     check_boundary(boundary)
-    return admissibility_violation(as_config(x), positive(v, "v"), boundary) is None
+    return admissibility_violation(exact_entries(x), positive(v, "v"), boundary) is None
 
 
 def check_admissible(x: Sequence[object], v: RationalLike = 1, boundary: str = "ring") -> Config:
     """(e:adm-pos), raising NotAdmissible that names the first offending site."""
     check_boundary(boundary)
-    config = as_config(x)
+    config = exact_entries(x)
     found = admissibility_violation(config, positive(v, "v"), boundary)
     if found is not None:
         raise NotAdmissible(*found)

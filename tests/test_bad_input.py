@@ -8,11 +8,13 @@ from fractions import Fraction
 
 import pytest
 from blank_traffic.spec import (
+    HOLE,
     ModelError,
     NotAdmissible,
     check_admissible,
     density,
     fundamental_diagram,
+    is_admissible,
     jams,
     lifetime,
     parse,
@@ -155,3 +157,12 @@ def test_malformed_values_are_model_errors(call: object, message: str) -> None:
 def test_cli_rejects_an_empty_configuration() -> None:
     done = run_cli("simulate", "  ", "--a", "1/2")
     assert done.returncode == 2 and "non-empty CONFIG" in done.stderr
+
+
+def test_admissibility_judges_every_entry() -> None:
+    """(e:adm-pos): x_i in [0, v] or -1; anything else is inadmissible, not a crash."""
+    assert not is_admissible((Fraction(-1, 2), HOLE))
+    with pytest.raises(NotAdmissible, match=r"site 0: velocity -1/2 is outside \[0, v\]"):
+        check_admissible((Fraction(-1, 2), HOLE))
+    with pytest.raises(NotAdmissible, match="next particle is at site 0; an admissible velocity"):
+        check_admissible(parse("1.1", 1), v=1)  # on the ring site 0 follows site 2
