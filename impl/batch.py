@@ -18,7 +18,7 @@ from blank_traffic.spec.params import RationalLike
 
 from .backend import kernels
 from .state import check_whole
-from .units import Units, check_gaps, denominator_lcm, make_units
+from .units import INT64_MAX, Units, check_gaps, denominator_lcm, make_units
 
 
 def batch_units(p: int, q: int, vq: int) -> Units:
@@ -36,6 +36,8 @@ def batch_array(x: object) -> np.ndarray:
             f"X must be a (B, L) integer array with L >= 1, got shape "
             f"{array.shape} of {array.dtype}"
         )
+    if array.dtype.kind == "u" and array.size and int(array.max()) > INT64_MAX:
+        raise ModelError("X: an entry exceeds the int64 limit 2^63 - 1")
     return np.ascontiguousarray(array, dtype=np.int64)
 
 

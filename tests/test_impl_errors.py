@@ -101,6 +101,9 @@ def test_batch_overflow_and_bad_parameters_are_refused() -> None:
     with pytest.raises(spec.ModelError) as err:
         impl.batch_step(np.array([0, -1]), 1, 3, 3)
     assert "(B, L)" in one_line(err)
+    with pytest.raises(spec.ModelError) as err:  # 2^64 - 1 must not wrap round to -1, a hole
+        impl.batch_step(np.array([[0, 2**64 - 1, 2**64 - 1]], dtype=np.uint64), 1, 2, 2)
+    assert "exceeds the int64 limit" in one_line(err)
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
