@@ -38,16 +38,21 @@ def num_part(budget: Budget) -> Outcome:
     return Outcome(PROVED if result == z3.unsat else UNKNOWN)
 
 
+def fd_expressions() -> tuple[sp.Symbol, sp.Symbol, sp.Symbol, sp.Expr, sp.Expr, sp.Expr]:
+    """(rho, v, s, lower branch, gamma_1, gamma_2) of (e:00) with w = 1 + s, s >= 0; the
+    tests evaluate them against spec.fundamental_diagram, spec.gamma1 and spec.gamma2."""
+    rho, v = sp.symbols("rho v", positive=True)
+    s = sp.Symbol("s", nonnegative=True)
+    w = 1 + s
+    return rho, v, s, (1 / rho - 1) / w, 1 / (1 + w * v), 1 / (1 + v)
+
+
 def fd_branches(budget: Budget) -> Outcome:
     """(e:00) and Lemma 3.1: the lower branch min{v, (1/rho - 1)/w} leaves the value v exactly
     at gamma_1 = 1/(1 + w v) (the unique root of (1/rho - 1)/w = v, the branch decreasing),
     where it meets the upper branch v, and the upper branch spans [gamma_1, gamma_2],
     gamma_2 = 1/(1 + v), a non-empty interval since w >= 1; for all real v > 0, w >= 1."""
-    rho, v = sp.symbols("rho v", positive=True)
-    s = sp.Symbol("s", nonnegative=True)  # w = 1 + s
-    w = 1 + s
-    lower = (1 / rho - 1) / w
-    gamma1, gamma2 = 1 / (1 + w * v), 1 / (1 + v)
+    rho, v, s, lower, gamma1, gamma2 = fd_expressions()
     roots = sp.solve(sp.Eq(lower, v), rho)
     facts = [
         len(roots) == 1 and sp.simplify(roots[0] - gamma1) == 0,

@@ -15,6 +15,48 @@ THEOREM_SEARCH_BELOW_HALF = {3: 4, 4: 4}
 CORRECTED = {1: 8, 2: 8, 3: 8, 4: 6, 5: 5}
 SHIFTED = {1: 8, 2: 8}
 SHIFTED_BELOW_HALF = {3: 4, 4: 4}
+#: Particles in the windows of the mass-conservation cross-checks.
+MASS_WINDOW, SIGNED_MASS_WINDOW = 4, 6
+
+
+def window_bound(lengths: dict[int, int]) -> str:
+    """The bound of a Theorem 2.1 check, written from the window lengths it queries, so
+    that the manifest sees any change to them: one length for every w = ceil(1/a), or
+    groups of consecutive w with their length."""
+    ws = sorted(lengths)
+    if len(set(lengths.values())) == 1:
+        return f"windows <= {lengths[ws[0]]} sites, ceil(1/a) in {ws[0]}..{ws[-1]}"
+    groups: list[list[int]] = []  # [length, largest w with it]
+    for w in ws:
+        if groups and groups[-1][0] == lengths[w]:
+            groups[-1][1] = w
+        else:
+            groups.append([lengths[w], w])
+    parts = [
+        f"<= {length}{' sites' if i == 0 else ''} for a >= 1/{w}"
+        for i, (length, w) in enumerate(groups)
+    ]
+    return "windows " + ", ".join(parts)
+
+
+def vel_lim_check(
+    ident: str,
+    label: str,
+    domain: str,
+    vs: tuple[int, ...],
+    corrected: bool,
+    sizes: int,
+    steps: int,
+    w_max: int,
+) -> Check:
+    """A Lemma 2.2 check whose bound is written from the parameters it runs with."""
+    return Check(
+        ident,
+        label,
+        domain,
+        f"2-{sizes} particles, t <= {steps}",
+        dynamics.vel_lim(vs, corrected=corrected, sizes=sizes, steps=steps, w_max=w_max),
+    )
 
 
 def sharp_mass(budget: Budget) -> Outcome:
@@ -25,7 +67,7 @@ def sharp_mass(budget: Budget) -> Outcome:
 
     x = parse("1", 1)
     attained = abs(n_particles(step(x, 1, 1, "line"), 1, 1) - n_particles(x, 1, 1)) == 1
-    outcome = dynamics.mass_conservation(1)(budget)
+    outcome = dynamics.mass_conservation(1, MASS_WINDOW)(budget)
     if outcome.verdict == PROVED and not attained:
         return Outcome(UNKNOWN)
     return outcome
@@ -35,7 +77,7 @@ def signed_mass(budget: Budget) -> Outcome:
     """(eq:mass-cons) with velocities of both signs (the footnote's setting), figure reading:
     the constant 2 holds on the windows checked, and 2 is attained (the constant 1 is
     refuted there, so the footnote is right that 1 would not do)."""
-    outcome = dynamics.signed_mass_conservation("figure", 2, 6)(budget)
+    outcome = dynamics.signed_mass_conservation("figure", 2, SIGNED_MASS_WINDOW)(budget)
     attained = dynamics.signed_mass_conservation("figure", 1, 2)(budget)
     if attained.verdict != REFUTED or attained.counterexample is None:
         return Outcome(UNKNOWN)
@@ -81,84 +123,93 @@ CHECKS: tuple[Check, ...] = (
         "mass-conservation",
         "(eq:mass-cons), Lemma 2.1",
         "configurations on Z, segments [-n, m], real a > 0, v in {1, 2, 3}",
-        f"{Z}: pair lemmas; cross-check on windows of 1-4 particles",
-        dynamics.mass_conservation(2),
+        f"{Z}: pair lemmas; cross-check on windows of 1-{MASS_WINDOW} particles",
+        dynamics.mass_conservation(2, MASS_WINDOW),
     ),
     Check(
         "mass-conservation:sharp",
         "(eq:mass-cons), footnote: constant 1",
         "configurations on Z (nonnegative velocities), real a > 0, v in {1, 2, 3}",
-        f"{Z}: pair lemmas; cross-check on windows of 1-4 particles; 1 attained",
+        f"{Z}: pair lemmas; cross-check on windows of 1-{MASS_WINDOW} particles; 1 attained",
         sharp_mass,
     ),
     Check(
         "mass-conservation:signed",
         "(eq:mass-cons), footnote: velocities of both signs",
         "signed configurations, figure reading, segments [lo, hi], real a > 0, v in {1, 2, 3}",
-        "windows of 1-6 particles, sites symbolic; 2 attained",
+        f"windows of 1-{SIGNED_MASS_WINDOW} particles, sites symbolic; 2 attained",
         signed_mass,
     ),
-    Check(
+    vel_lim_check(
         "vel-lim",
         "Lemma 2.2 (l:vel-lim)",
         "line windows, real velocities, v in {1, 2, 3}, a with ceil(1/a) <= 3",
-        "2-3 particles, t <= 6",
-        dynamics.vel_lim((1, 2, 3), corrected=False, sizes=3, steps=6, w_max=3),
+        (1, 2, 3),
+        corrected=False,
+        sizes=3,
+        steps=6,
+        w_max=3,
     ),
-    Check(
+    vel_lim_check(
         "vel-lim:v=1",
         "Lemma 2.2 (l:vel-lim), v = 1",
         "line windows, real velocities, v = 1, a with ceil(1/a) <= 4",
-        "2-4 particles, t <= 8",
-        dynamics.vel_lim((1,), corrected=False, sizes=4, steps=8, w_max=4),
+        (1,),
+        corrected=False,
+        sizes=4,
+        steps=8,
+        w_max=4,
     ),
-    Check(
+    vel_lim_check(
         "vel-lim-corrected",
         "Lemma 2.2 (l:vel-lim), w v replaced by ceil(v/a) v",
         "line windows, real velocities, v in {1, 2, 3}, a with ceil(v/a) <= 4",
-        "2-3 particles, t <= 8",
-        dynamics.vel_lim((1, 2, 3), corrected=True, sizes=3, steps=8, w_max=4),
+        (1, 2, 3),
+        corrected=True,
+        sizes=3,
+        steps=8,
+        w_max=4,
     ),
     Check(
         "thm-2.1",
         "Theorem 2.1 (t:life-time), (eq:life-time-h), (eq:life-cond), (e:life-time)",
         "jams ending a line window, v = 1, real velocities, real a in [1/4, 1]",
-        "windows <= 4 sites, ceil(1/a) in 1..4",
+        window_bound(THEOREM_SEARCH),
         lifetimes.theorem_2_1(THEOREM_SEARCH),
     ),
     Check(
         "thm-2.1:a<1",
         "Theorem 2.1 (t:life-time) for a < 1",
         "jams ending a line window, v = 1, real velocities, real a in [1/4, 1)",
-        "windows <= 4 sites, ceil(1/a) in 2..4",
+        window_bound(THEOREM_SEARCH_BELOW_1),
         lifetimes.theorem_2_1(THEOREM_SEARCH_BELOW_1),
     ),
     Check(
         "thm-2.1:a<1/2",
         "Theorem 2.1 (t:life-time) for a < 1/2",
         "jams ending a line window, v = 1, real velocities, real a in [1/4, 1/2)",
-        "windows <= 4 sites, ceil(1/a) in 3..4",
+        window_bound(THEOREM_SEARCH_BELOW_HALF),
         lifetimes.theorem_2_1(THEOREM_SEARCH_BELOW_HALF),
     ),
     Check(
         "thm-2.1-corrected",
         "Theorem 2.1 corrected: basin from late arrival, not (eq:life-time-h), (eq:life-cond)",
         "jams ending a line window, v = 1, real velocities, real a in [1/5, 1]",
-        "windows <= 8 sites for a >= 1/3, <= 6 for a >= 1/4, <= 5 for a >= 1/5",
+        window_bound(CORRECTED),
         lifetimes.theorem_2_1(CORRECTED, claim="corrected", nice=False),
     ),
     Check(
         "thm-2.1-shifted-cond",
         "Theorem 2.1 with (eq:life-cond) shifted: x_{k-1} < 1 - a, x_{k-2} < 1",
         "jams ending a line window, v = 1, real velocities, real a in [1/2, 1]",
-        "windows <= 8 sites, ceil(1/a) in 1..2",
+        window_bound(SHIFTED),
         lifetimes.theorem_2_1(SHIFTED, claim="shifted", nice=False),
     ),
     Check(
         "thm-2.1-shifted-cond:a<1/2",
         "Theorem 2.1 with (eq:life-cond) shifted, a < 1/2",
         "jams ending a line window, v = 1, real velocities, real a in [1/4, 1/2)",
-        "windows <= 4 sites, ceil(1/a) in 3..4",
+        window_bound(SHIFTED_BELOW_HALF),
         lifetimes.theorem_2_1(SHIFTED_BELOW_HALF, claim="shifted"),
     ),
     Check(

@@ -170,3 +170,20 @@ def test_corrected_theorem_beyond_the_z3_bound() -> None:
         n, m = next(j for j in spec.jams(x) if j[1] == len(x) - 1)
         k = lt.basin_corrected(x, n, m, a)
         assert spec.lifetime(x, n, m, a) == spec.weight(x, k, m, a), (spec.render(x, a, " "), a)
+
+
+def test_fd_expressions_are_the_spec() -> None:
+    """The sympy expressions of fd-branches, at concrete (rho, v, w), are the spec's."""
+    from blank_traffic.proofs.algebra import fd_expressions
+
+    rho, v, s, lower, gamma1, gamma2 = fd_expressions()
+    for a in [Fraction(1), Fraction(1, 2), Fraction(2, 5), Fraction(1, 4)]:
+        w = ceil(1 / a)
+        for vmax in [Fraction(1), Fraction(2), Fraction(3, 2)]:
+            at = {v: vmax, s: w - 1}
+            assert Fraction(str(gamma1.subs(at))) == spec.gamma1(a, vmax)
+            assert Fraction(str(gamma2.subs(at))) == spec.gamma2(vmax)
+            for density in [Fraction(1, 10), Fraction(1, 3), Fraction(1, 2), Fraction(4, 5)]:
+                branch = min(vmax, Fraction(str(lower.subs({**at, rho: density}))))
+                assert branch in spec.fundamental_diagram(density, a, vmax)
+                assert branch == min(spec.fundamental_diagram(density, a, vmax))

@@ -65,3 +65,15 @@ def test_unknown_check_is_one_line_and_exit_2(capsys: pytest.CaptureFixture[str]
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "no-such-check" in err[0] and "thm-2.1" in err[0]
     assert main(["prove", "fd-branches", "--timeout", "0"]) == 2
+
+
+def test_theorem_bounds_are_written_from_the_windows_queried() -> None:
+    """A smaller search changes the bound string, so --check-manifest sees it."""
+    from blank_traffic.proofs.checks import CORRECTED, window_bound
+
+    assert (
+        window_bound(CORRECTED)
+        == "windows <= 8 sites for a >= 1/3, <= 6 for a >= 1/4, <= 5 for a >= 1/5"
+    )
+    assert window_bound({w: 2 for w in CORRECTED}) == "windows <= 2 sites, ceil(1/a) in 1..5"
+    assert window_bound({1: 8, 2: 7}) == "windows <= 8 sites for a >= 1/1, <= 7 for a >= 1/2"
