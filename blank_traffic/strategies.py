@@ -11,7 +11,8 @@ Public, so that other implementations can be tested against ours::
         x, a, v = inputs
         assert my_step(x, a, v) == spec.step(x, a, v)
 
-Configurations are the spec's: tuples of Fractions, a hole is ``Fraction(-1)``.
+Configurations are the spec's: tuples of Fractions, a hole is ``Fraction(-1)``.  The default
+maximal velocities are 1, 2, 3, 4; pass ``v_values`` for rational ones (e.g. 3/2).
 """
 
 from __future__ import annotations

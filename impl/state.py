@@ -248,14 +248,23 @@ class Ring(Chain):
         Brent's cycle detection on the configuration (two states kept, no table of
         visited ones) finds the period p of the eventually periodic orbit and the total
         distance r L all particles cover over one period; the limit is r L / (N p).
-        The state itself is left as it was.  ``max_steps`` bounds the search.
+        The state itself is left as it was.  ``max_steps`` (>= 1) bounds the search.
+        Unlike the spec it does not run further periods to compare the particles one by
+        one (Lemma 2.2): the limit follows from the period alone, and the differential
+        tests hold it equal to the spec's, which does compare them.  The search is capped
+        so that neither a position nor the running total r L <= N p [v] leaves int64.
         """
         if not self.n_particles:
             raise ModelError("the ring has no particles; the time average velocity needs one")
         u = self.units
         reach = int(self.positions.max()) + self.length
-        limit = (INT64_MAX - reach) // max(1, u.dmax)
-        cap = limit if max_steps is None else min(check_whole(max_steps, "max_steps"), limit)
+        limit = min(
+            (INT64_MAX - reach) // max(1, u.dmax),
+            INT64_MAX // (self.n_particles * max(1, u.dmax)),
+        )
+        cap = (
+            limit if max_steps is None else min(check_whole(max_steps, "max_steps", least=1), limit)
+        )
         m, k = u.magic()
         period, total = self.kernels.ring_period(
             self.positions, self.velocities, self.length, u.p, u.q, u.vq, m, k, cap

@@ -188,3 +188,13 @@ def test_time_average_after_running_and_copies_are_independent(
     assert twin.to_config() == spec.orbit(x, a, v, steps)[-1]
     if twin.n_particles:
         assert twin.time_average_velocity() == spec.time_average_velocity(twin.to_config(), a, v)
+
+
+def test_time_average_velocity_needs_a_positive_step_budget() -> None:
+    ring = impl.Ring.from_config(spec.parse("0.", "1/2"), "1/2")
+    with pytest.raises(spec.ModelError) as err:
+        ring.time_average_velocity(max_steps=0)
+    assert "max_steps must be a whole number >= 1" in one_line(err)
+    assert ring.time_average_velocity(max_steps=10) == spec.time_average_velocity(
+        spec.parse("0.", "1/2"), "1/2"
+    )
