@@ -3,6 +3,8 @@ decide it.  Expected verdicts and bounds are recorded in proofs/manifest.json.""
 
 from __future__ import annotations
 
+from fractions import Fraction
+
 from . import algebra, dynamics, lifetimes
 from .verdicts import PROVED, REFUTED, UNKNOWN, Budget, Check, Outcome
 
@@ -79,9 +81,23 @@ def signed_mass(budget: Budget) -> Outcome:
     refuted there, so the footnote is right that 1 would not do)."""
     outcome = dynamics.signed_mass_conservation("figure", 2, SIGNED_MASS_WINDOW)(budget)
     attained = dynamics.signed_mass_conservation("figure", 1, 2)(budget)
-    if attained.verdict != REFUTED or attained.counterexample is None:
+    if attained.verdict != REFUTED or not signed_mass_change_exceeds_one(attained.counterexample):
         return Outcome(UNKNOWN)
     return outcome
+
+
+def signed_mass_change_exceeds_one(example: dict | None) -> bool:
+    """The spec replays z3's witness for "2 attained": one step of the figure reading
+    changes N_p of the witness's segment [lo, hi] by more than 1."""
+    from blank_traffic.spec import signed_step
+
+    if example is None:
+        return False
+    particles = [(int(i), Fraction(x)) for i, x in example["config"]]
+    lo, hi = example["segment"]
+    after = signed_step(particles, example["a"], example["v"], "figure")
+    inside = [sum(1 for i, _ in c if lo <= i <= hi) for c in (particles, after)]
+    return abs(inside[1] - inside[0]) > 1
 
 
 CHECKS: tuple[Check, ...] = (

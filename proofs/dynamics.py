@@ -227,7 +227,10 @@ def signed_mass_conservation(reading: str, constant: int, max_size: int):
 
         def witness(case: tuple[int, int], model: z3.ModelRef):
             v, size = case
-            return signed_witness((v, size, False), model)
+            example = signed_witness((v, size, False), model)
+            bounds = (model.eval(z3.Int(name), model_completion=True) for name in ("lo", "hi"))
+            example["segment"] = [int(str(bound)) for bound in bounds]
+            return example
 
         cases = [(v, size) for v in VS for size in range(1, max_size + 1)]
         return search(budget, cases, query, witness, BOUNDED)

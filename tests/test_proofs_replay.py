@@ -173,3 +173,14 @@ def test_a_false_lifetime_claim_is_refuted() -> None:
 
 def test_out_of_time_is_unknown() -> None:
     assert BY_ID["thm-2.1-corrected"].run(Budget(0.001)).verdict == UNKNOWN
+
+
+def test_signed_mass_witness_is_replayed_by_the_spec() -> None:
+    """The "2 attained" part of mass-conservation:signed: the spec replays z3's witness."""
+    from blank_traffic.proofs.checks import signed_mass_change_exceeds_one
+
+    found = dynamics.signed_mass_conservation("figure", 1, 2)(Budget(60))
+    assert found.verdict == REFUTED
+    assert signed_mass_change_exceeds_one(found.counterexample)
+    still = {"config": [[0, "0"], [3, "1"]], "a": "1", "v": "1", "segment": [0, 3]}
+    assert not signed_mass_change_exceeds_one(still)
