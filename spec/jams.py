@@ -84,6 +84,7 @@ def jams(x: Sequence[object], boundary: str = "line") -> tuple[JamSegment, ...]:
 
 
 def check_jam(x: Config, n: int, m: int) -> None:
+    """x[n, m] must be a jam of x on the line, (e:jam-def1)-(e:jam-def2)."""
     if (n, m) not in jams(x, "line"):
         raise ModelError(
             f"x[{n}, {m}] is not a jam (e:jam-def1)-(e:jam-def2); the jams here are "

@@ -20,6 +20,7 @@ BOUNDARIES = ("ring", "line")
 
 
 def check_boundary(boundary: str) -> str:
+    """``boundary`` if it is "ring" or "line" (the two readings of Z of DESIGN.md)."""
     if boundary not in BOUNDARIES:
         raise ModelError(f"boundary must be 'ring' or 'line', got {boundary!r}")
     return boundary
@@ -161,6 +162,7 @@ def orbit(
 
 
 def check_steps(steps: object, name: str = "steps") -> int:
+    """A number of applications of T: a whole number >= 0."""
     if isinstance(steps, bool) or not isinstance(steps, int) or steps < 0:
         raise ModelError(f"{name} must be a whole number >= 0, got {steps!r}")
     return steps
