@@ -4,4 +4,4 @@ Layers (DESIGN.md): ``blank_traffic.spec`` (the paper, exact), ``blank_traffic.i
 (the fast engine), ``blank_traffic.proofs`` (z3 and sympy checks).
 """
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"

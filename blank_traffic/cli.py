@@ -7,13 +7,9 @@ import argparse
 import sys
 from collections.abc import Callable, Sequence
 
-from blank_traffic.impl.cli import add_arguments as add_random_arguments
-from blank_traffic.impl.cli import simulate_random
+from blank_traffic.extras import require
 from blank_traffic.proofs.cli import register as register_prove
 from blank_traffic.spec import HOLE, ModelError, orbit, parse, render
-
-Command = Callable[[argparse.Namespace], int]
-COMMANDS: dict[str, Command] = {}
 
 
 class _Parser(argparse.ArgumentParser):
@@ -34,6 +30,9 @@ def space_time_diagram(config: str, a: str, v: str, steps: int, boundary: str) -
 
 def cmd_simulate(args: argparse.Namespace) -> int:
     if args.random is not None:
+        require("numpy", "simulate --random")
+        from blank_traffic.impl.cli import simulate_random
+
         return simulate_random(args)
     if args.config is None or not args.config.strip():
         raise ModelError(
@@ -53,7 +52,14 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--v", default="1", help="maximal velocity (default 1)")
     sim.add_argument("--steps", type=int, default=10, help="number of steps (default 10)")
     sim.add_argument("--boundary", choices=["ring", "line"], default="ring")
-    add_random_arguments(sim)
+    sim.add_argument(
+        "--random",
+        nargs=2,
+        type=int,
+        metavar=("N", "L"),
+        help="run N random particles on L sites with the fast engine; print a summary",
+    )
+    sim.add_argument("--seed", type=int, default=0, help="random seed for --random")
     sim.set_defaults(run=cmd_simulate)
     for name, register in EXTENSIONS:
         register(sub.add_parser(name, help=f"{name} (see --help)"))

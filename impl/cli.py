@@ -20,18 +20,6 @@ from .state import Chain, Line, Ring
 from .units import denominator_lcm
 
 
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    """The options ``--random N L`` and ``--seed S`` of ``simulate``."""
-    parser.add_argument(
-        "--random",
-        nargs=2,
-        type=int,
-        metavar=("N", "L"),
-        help="run N random particles on L sites with the fast engine; print a summary",
-    )
-    parser.add_argument("--seed", type=int, default=0, help="random seed for --random")
-
-
 def random_state(n: int, length: int, a: Fraction, v: Fraction, boundary: str, seed: int) -> Chain:
     """N particles at random distinct sites of 0..L-1, velocity k/q with k uniform among
     the admissible values: k <= v q and k/q < i_+ - i (e:adm-pos)."""
