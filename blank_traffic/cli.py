@@ -8,6 +8,7 @@ import sys
 from collections.abc import Callable, Sequence
 
 from blank_traffic.extras import require
+from blank_traffic.output import set_command
 from blank_traffic.proofs.cli import register as register_prove
 from blank_traffic.spec import HOLE, ModelError, orbit, parse, render
 
@@ -73,7 +74,9 @@ EXTENSIONS: list[tuple[str, Callable[[argparse.ArgumentParser], None]]] = [
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    arguments = list(sys.argv[1:] if argv is None else argv)
+    set_command(arguments)
+    args = build_parser().parse_args(arguments)
     try:
         return int(args.run(args))
     except ModelError as err:
