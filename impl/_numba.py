@@ -146,13 +146,13 @@ def batch_run(x, p, q, vq, m, k, steps, out):
 
 @njit(cache=True)
 def batch_violation(x, q, vq):
-    """The first (row, site, code) of a non-admissible ring; see ``_numpy.batch_violation``."""
+    """The first row that is not an admissible ring and its first violation, as the spec
+    orders them; see ``_numpy.batch_violation``."""
     rings, length = x.shape
     for r in range(rings):
         for s in range(length):
             if x[r, s] < -1 or x[r, s] > vq:
                 return r, s, 1
-    for r in range(rings):
         first = -1
         prev = -1
         for s in range(length):

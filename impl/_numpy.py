@@ -137,7 +137,8 @@ def successors(rows: IntArray, values: IntArray, length: int) -> IntArray:
 def batch_run(
     x: IntArray, p: int, q: int, vq: int, m: int, k: int, steps: int, out: IntArray
 ) -> None:
-    """``steps`` applications of T to every row of ``x`` (a ring each), into ``out``."""
+    """``steps`` applications of T to every row of ``x`` (a ring each), into ``out``
+    (which may be ``x``); (m, k) are unused, as in ``run``."""
     length = x.shape[1]
     current = x
     for _ in range(steps):
@@ -152,15 +153,19 @@ def batch_run(
 
 
 def batch_violation(x: IntArray, q: int, vq: int) -> tuple[int, int, int]:
-    """The first (row, site, code) where a row of ``x`` is not an admissible ring (e:adm-pos):
-    code 1 an entry outside {-1} u [0, vq], code 2 i + x_i >= i_+; (-1, -1, 0) if none."""
+    """The first row of ``x`` that is not an admissible ring (e:adm-pos), and in it the
+    spec's first violation (``spec.model.admissibility_violation``): (row, site, 1) for the
+    first entry outside {-1} u [0, vq], else (row, site, 2) for the first particle with
+    i + x_i >= i_+; (-1, -1, 0) if every row is admissible."""
     bad = (x < -1) | (x > vq)
-    if bad.any():
-        r, s = np.argwhere(bad)[0]
-        return int(r), int(s), 1
     rows, sites = np.nonzero(x >= 0)
     over = x[rows, sites] // q >= successors(rows, sites, x.shape[1]) - sites
-    if over.any():
-        i = int(np.argmax(over))
-        return int(rows[i]), int(sites[i]), 2
-    return -1, -1, 0
+    failing = np.asarray(bad.any(axis=1))
+    failing[rows[over]] = True
+    if not failing.any():
+        return -1, -1, 0
+    r = int(np.argmax(failing))
+    if bad[r].any():
+        return r, int(np.argmax(bad[r])), 1
+    i = int(np.argmax(over & (rows == r)))
+    return r, int(sites[i]), 2

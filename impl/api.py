@@ -20,7 +20,8 @@ def state(
     backend: str = "auto",
 ) -> Chain:
     """The ``Ring`` or ``Line`` of a spec configuration (checks in the spec's order)."""
-    positive(a, "a"), positive(v, "v")
+    positive(a, "a")
+    positive(v, "v")
     kind = Ring if check_boundary(boundary) == "ring" else Line
     return kind.from_config(x, a, v, backend=backend)
 
@@ -52,10 +53,16 @@ def step(
 
 
 def time_average_velocity(
-    x: Sequence[object], a: RationalLike, v: RationalLike = 1, *, backend: str = "auto"
+    x: Sequence[object],
+    a: RationalLike,
+    v: RationalLike = 1,
+    *,
+    max_steps: int | None = None,
+    backend: str = "auto",
 ) -> Fraction:
-    """lim L(x, i, t)/t on a ring (Lemma 2.2), as ``spec.time_average_velocity``."""
+    """lim L(x, i, t)/t on a ring (Lemma 2.2), as ``spec.time_average_velocity``; the
+    search for the period is capped as ``Ring.time_average_velocity`` says."""
     ring = Ring.from_config(x, a, v, backend=backend)
     if not ring.n_particles:
         raise ModelError("the ring has no particles; the time average velocity needs one")
-    return ring.time_average_velocity()
+    return ring.time_average_velocity(max_steps)

@@ -54,6 +54,7 @@ def numba_kernels() -> Kernels | None:
 
 @cache
 def numpy_kernels() -> Kernels:
+    """The numpy kernels (always available with the engine extra)."""
     from . import _numpy
 
     return _kernels("numpy", _numpy)

@@ -13,11 +13,19 @@ from fractions import Fraction
 
 import numpy as np
 from blank_traffic.spec import HOLE, Config, ModelError, NotAdmissible, positive
-from blank_traffic.spec.model import check_admissible, check_steps
+from blank_traffic.spec.limits import check_memory
+from blank_traffic.spec.model import (
+    ENTRY_BYTES,
+    check_admissible,
+    check_steps,
+    entries,
+    gap_error,
+    velocity_error,
+)
 from blank_traffic.spec.params import RationalLike
 
 from .backend import kernels
-from .state import check_whole
+from .state import CHUNK_WORK, check_whole
 from .units import INT64_MAX, Units, check_gaps, denominator_lcm, make_units
 
 
@@ -30,7 +38,13 @@ def batch_units(p: int, q: int, vq: int) -> Units:
 
 def batch_array(x: object) -> np.ndarray:
     """``x`` as a C-contiguous (B, L) int64 array, or a ModelError."""
-    array = np.asarray(x)
+    try:
+        array = np.asarray(x)
+    except (OverflowError, ValueError, TypeError) as err:  # ragged rows, huge ints
+        first = str(err).splitlines()[0] if str(err) else type(err).__name__
+        raise ModelError(
+            f"X must be a (B, L) integer array with rows of one length L >= 1 ({first})"
+        ) from None
     if array.ndim != 2 or array.shape[1] == 0 or (array.size and array.dtype.kind not in "iu"):
         raise ModelError(
             f"X must be a (B, L) integer array with L >= 1, got shape "
@@ -42,21 +56,24 @@ def batch_array(x: object) -> np.ndarray:
 
 
 def check_batch(x: np.ndarray, units: Units, backend: str) -> None:
-    """(e:adm-pos) for every row: entries -1 or in [0, vq], and i + x_i < i_+ on the ring."""
+    """(e:adm-pos) for every row: entries -1 or in [0, vq], and i + x_i < i_+ on the ring.
+    The first failing row gets the spec's error for its first violation
+    (``spec.model.velocity_error``, ``gap_error``), with the row named."""
     r, s, code = (int(c) for c in kernels(backend).batch_violation(x, units.q, units.vq))
+    if code == 0:
+        return
+    entry = int(x[r, s])
+    if code == 1 and entry < 0:  # no velocity at all: the batch's own encoding of a hole
+        raise NotAdmissible(s, f"entry {entry} in row {r} is neither -1 (a hole) nor >= 0")
     if code == 1:
-        raise NotAdmissible(
-            s,
-            f"in row {r}, entry {x[r, s]} is neither -1 (a hole) nor a "
-            f"velocity in [0, vq] = [0, {units.vq}]",
-        )
-    if code == 2:
-        raise NotAdmissible(
-            s,
-            f"in row {r}, velocity {Fraction(int(x[r, s]), units.q)} "
-            "reaches the next particle; an admissible velocity is < the "
-            "distance to it",
-        )
+        err = velocity_error(s, Fraction(entry, units.q), units.v)
+    else:
+        row = x[r]
+        nxt = next((j for j in range(s + 1, len(row)) if row[j] >= 0), None)
+        if nxt is None:
+            nxt = next(j for j in range(len(row)) if row[j] >= 0) + len(row)
+        err = gap_error(s, Fraction(entry, units.q), nxt, len(row))
+    raise NotAdmissible(s, f"{err.reason} (row {r} of the batch)")
 
 
 def batch_run(
@@ -76,15 +93,21 @@ def batch_run(
     that only feed rows T produced; an inadmissible row then gives no defined result.
     """
     units = batch_units(p, q, vq)
-    check_steps(steps)
+    count = check_steps(steps)
     array = batch_array(x)
     check_gaps(array.shape[1], units, "L")
     if check:
         check_batch(array, units, backend)
     out = array.copy()
-    if steps and array.size:
+    if count and array.size:
         m, k = units.magic()
-        kernels(backend).batch_run(array, units.p, units.q, units.vq, m, k, steps, out)
+        run = kernels(backend).batch_run
+        chunk = max(1, CHUNK_WORK // array.size)
+        done = 0
+        while done < count:  # in chunks, so that Ctrl-C is seen between them
+            now = min(chunk, count - done)
+            run(out if done else array, units.p, units.q, units.vq, m, k, now, out)
+            done += now
     return out
 
 
@@ -102,7 +125,7 @@ def to_batch(
     """Spec ring configurations of one length as a batch and its units (q = lcm of the
     denominators of a, v and every velocity), each checked admissible by the spec."""
     acc, vmax = positive(a, "a"), positive(v, "v")
-    rows = [check_admissible(x, vmax, "ring") for x in configs]
+    rows = [check_admissible(x, vmax, "ring") for x in entries(configs, "configs")]
     if not rows or len({len(row) for row in rows}) != 1 or not len(rows[0]):
         raise ModelError("configs must be one or more rings of one length L >= 1")
     units = make_units(acc, vmax, denominator_lcm([acc, vmax, *(x for r in rows for x in r)]))
@@ -114,4 +137,7 @@ def to_batch(
 
 def from_batch(x: np.ndarray, q: int) -> list[Config]:
     """The rows of a batch as spec configurations (velocity entry / q, hole -1)."""
-    return [tuple(HOLE if e < 0 else Fraction(e, q) for e in row) for row in x.tolist()]
+    scale = check_whole(q, "q", least=1)
+    array = batch_array(x)
+    check_memory(array.size * ENTRY_BYTES, f"from_batch: {array.size} entries")
+    return [tuple(HOLE if e < 0 else Fraction(e, scale) for e in row) for row in array.tolist()]

@@ -13,14 +13,31 @@ from math import gcd
 from typing import TypeVar
 
 import numpy as np
-from blank_traffic.spec import HOLE, ClaimViolation, Config, ModelError, NotAdmissible, positive
-from blank_traffic.spec.model import check_admissible, check_steps
-from blank_traffic.spec.params import RationalLike
+from blank_traffic.spec import HOLE, ClaimViolation, Config, ModelError, positive
+from blank_traffic.spec.limits import check_memory
+from blank_traffic.spec.model import (
+    ENTRY_BYTES,
+    check_admissible,
+    check_steps,
+    entries,
+    gap_error,
+    particle_sites,
+    velocity_error,
+)
+from blank_traffic.spec.params import RationalLike, whole
 
 from .backend import Kernels, kernels
 from .units import INT64_MAX, Units, check_gaps, check_int64, check_travel, units_for
 
 S = TypeVar("S", bound="Chain")
+
+#: Particle updates per kernel call of ``run`` (a few milliseconds compiled): between
+#: calls Python sees Ctrl-C.
+CHUNK_WORK = 2 * 10**7
+
+#: Particle updates ``Ring.time_average_velocity`` spends by default looking for the
+#: period (about ten seconds compiled); ``max_steps=`` lifts it.
+MAX_WORK = 10**10
 
 _NONE = np.empty(0, np.int64)
 
@@ -69,14 +86,17 @@ class Chain:
 
     @property
     def ring(self) -> bool:
+        """Whether the state is a ring (else the line)."""
         return self.boundary == "ring"
 
     @property
     def kernels(self) -> Kernels:
+        """The kernels of this state's backend."""
         return kernels(self.backend)
 
     @property
     def n_particles(self) -> int:
+        """The number of particles (constant under T)."""
         return len(self.positions)
 
     @classmethod
@@ -92,12 +112,13 @@ class Chain:
         admissible (e:adm-pos): by a fast check when every entry is a Fraction or an
         int, and otherwise, or when that check fails, by the spec itself (its errors)."""
         acc, vmax = positive(a, "a"), positive(v, "v")
+        x = x if isinstance(x, (tuple, list)) else entries(x)
         fast = quick_particles(x, acc, vmax, cls.boundary)
         if fast is not None:
             sites, scaled, units = fast
         else:
             config = check_admissible(x, vmax, cls.boundary)
-            sites = [i for i, xi in enumerate(config) if xi >= 0]
+            sites = particle_sites(config)
             units = units_for(acc, vmax, (config[i] for i in sites))
             scaled = [int(config[i] * units.q) for i in sites]
         return cls(np.array(sites, np.int64), np.array(scaled, np.int64), len(x), units, backend)
@@ -152,36 +173,49 @@ class Chain:
         if not self.ring:
             check_gaps(reach + 1 + steps * self.units.dmax, self.units, "line span")
 
-    def run(self: S, steps: int = 1, *, record: bool = False) -> S:
+    def run(self: S, steps: int = 1, *, record: bool = False, max_memory: int | None = None) -> S:
         """Apply T ``steps`` times in place and return ``self``.  With ``record``, also
         note the space average velocity and the number of jams of the state after each
-        step (``space_average_velocity_per_step``, ``jams_per_step``)."""
-        check_steps(steps)
-        self._check_run(steps)
+        step (``space_average_velocity_per_step``, ``jams_per_step``): 16 bytes a step,
+        refused before the first step beyond ``max_memory`` (default spec MAX_MEMORY).
+
+        The kernel runs in chunks of about ``CHUNK_WORK`` particle updates, so Ctrl-C
+        (KeyboardInterrupt) is raised within a fraction of a second; the state is then
+        the one after the steps done so far (``time`` and the records say how many)."""
+        count = check_steps(steps)
+        if record:
+            check_memory(16 * count, f"run(record=True) of {count} steps", max_memory)
+        self._check_run(count)
         u = self.units
         m, k = u.magic()
-        moved = np.zeros(steps, np.int64) if record else _NONE
-        jams = np.zeros(steps, np.int64) if record else _NONE
-        if steps:
-            self.kernels.run(
-                self.positions,
-                self.velocities,
-                self.length,
-                self.ring,
-                u.p,
-                u.q,
-                u.vq,
-                m,
-                k,
-                steps,
-                moved,
-                jams,
-            )
-        if record:
-            self._moved.append(moved)
-            self._jams.append(jams)
-        self.time += steps
-        self._after_run()
+        moved = np.zeros(count, np.int64) if record else _NONE
+        jams = np.zeros(count, np.int64) if record else _NONE
+        chunk = max(1, CHUNK_WORK // max(1, self.n_particles))
+        done = 0
+        try:
+            while done < count:
+                now = min(chunk, count - done)
+                self.kernels.run(
+                    self.positions,
+                    self.velocities,
+                    self.length,
+                    self.ring,
+                    u.p,
+                    u.q,
+                    u.vq,
+                    m,
+                    k,
+                    now,
+                    moved[done : done + now] if record else _NONE,
+                    jams[done : done + now] if record else _NONE,
+                )
+                done += now
+        finally:
+            if record:
+                self._moved.append(moved[:done])
+                self._jams.append(jams[:done])
+            self.time += done
+            self._after_run()
         return self
 
     def _after_run(self) -> None:
@@ -192,8 +226,15 @@ class Chain:
         """The particles' current sites (mod L on a ring), in particle order."""
         return self.positions % self.length if self.ring else self.positions
 
-    def to_config(self) -> Config:
-        """The current configuration as the spec writes it (tuple of Fractions, hole -1)."""
+    def to_config(self, *, max_memory: int | None = None) -> Config:
+        """The current configuration as the spec writes it (tuple of Fractions, hole -1);
+        refused when its L entries would need more than ``max_memory`` bytes (default spec
+        MAX_MEMORY)."""
+        check_memory(
+            8 * self.length + ENTRY_BYTES * self.n_particles,
+            f"to_config() of {self.length} sites",
+            max_memory,
+        )
         out = [HOLE] * self.length
         values: dict[int, Fraction] = {}
         for site, x in zip(self.sites.tolist(), self.velocities.tolist(), strict=True):
@@ -252,26 +293,29 @@ class Ring(Chain):
         Unlike the spec it does not run further periods to compare the particles one by
         one (Lemma 2.2): the limit follows from the period alone, and the differential
         tests hold it equal to the spec's, which does compare them.  The search is capped
-        so that neither a position nor the running total r L <= N p [v] leaves int64.
+        so that neither a position nor the running total r L <= N p [v] leaves int64, and by
+        default to ``MAX_WORK`` particle updates (a tiny a makes the transient long; pass
+        ``max_steps`` to search further).
         """
+        requested = None if max_steps is None else check_whole(max_steps, "max_steps", least=1)
         if not self.n_particles:
             raise ModelError("the ring has no particles; the time average velocity needs one")
+        default = max(1, MAX_WORK // self.n_particles)
         u = self.units
         reach = int(self.positions.max()) + self.length
         limit = min(
             (INT64_MAX - reach) // max(1, u.dmax),
             INT64_MAX // (self.n_particles * max(1, u.dmax)),
         )
-        cap = (
-            limit if max_steps is None else min(check_whole(max_steps, "max_steps", least=1), limit)
-        )
+        cap = min(default if requested is None else requested, limit)
         m, k = u.magic()
         period, total = self.kernels.ring_period(
             self.positions, self.velocities, self.length, u.p, u.q, u.vq, m, k, cap
         )
         if period < 0:
             raise ModelError(
-                f"max_steps: the orbit did not repeat within {cap} steps; raise max_steps"
+                f"max_steps: the orbit did not repeat within {cap} steps (default "
+                f"impl MAX_WORK // N = {default}); pass a larger max_steps"
             )
         if int(total) % self.length:
             raise ClaimViolation(
@@ -329,10 +373,8 @@ def quick_particles(
 
 
 def check_whole(value: object, name: str, least: int = 0) -> int:
-    """A whole number >= ``least``, or a one-line ModelError naming it."""
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < least:
-        raise ModelError(f"{name} must be a whole number >= {least}, got {value!r}")
-    return int(value)
+    """A whole number >= ``least`` (int or numpy integer), or a one-line ModelError."""
+    return whole(value, name, least)
 
 
 def check_particles(
@@ -357,11 +399,7 @@ def check_particles(
     wrong = (vel < 0) | (vel > min(INT64_MAX, top.numerator // top.denominator))
     if wrong.any():
         i = int(np.argmax(wrong))
-        raise NotAdmissible(
-            int(pos[i]),
-            f"velocity {Fraction(int(vel[i]), scale)} is outside "
-            f"[0, v] = [0, {vmax}]; lower it to at most {vmax}",
-        )
+        raise velocity_error(int(pos[i]), Fraction(int(vel[i]), scale), vmax)
     nxt = np.empty_like(pos)
     nxt[:-1] = pos[1:]
     nxt[-1] = pos[0] + length
@@ -370,12 +408,7 @@ def check_particles(
         blocked[-1] = False
     if blocked.any():
         i = int(np.argmax(blocked))
-        raise NotAdmissible(
-            int(pos[i]),
-            f"velocity {Fraction(int(vel[i]), scale)} but the next "
-            f"particle is at site {nxt[i]}; an admissible velocity there is "
-            f"< {nxt[i] - pos[i]}",
-        )
+        raise gap_error(int(pos[i]), Fraction(int(vel[i]), scale), int(nxt[i]), length)
 
 
 __all__ = ["Chain", "Line", "Ring"]

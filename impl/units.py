@@ -36,10 +36,12 @@ class Units:
 
     @property
     def a(self) -> Fraction:
+        """The acceleration a = p/q."""
         return Fraction(self.p, self.q)
 
     @property
     def v(self) -> Fraction:
+        """The maximal velocity v = vq/q."""
         return Fraction(self.vq, self.q)
 
     @property

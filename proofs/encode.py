@@ -17,7 +17,8 @@ from collections.abc import Sequence
 from fractions import Fraction
 
 import z3
-from blank_traffic.spec import RULES, Rules
+from blank_traffic.spec import Rules
+from blank_traffic.spec.signed import rules_of
 
 #: Particles in site order: (site, velocity), a z3 integer and a z3 real each.
 Window = list[tuple[z3.ArithRef, z3.ArithRef]]
@@ -40,6 +41,7 @@ def as_fraction(expr: z3.ExprRef) -> Fraction:
 
 
 def zmin(*terms: z3.ArithRef) -> z3.ArithRef:
+    """min of the terms, as nested z3 If."""
     out = terms[0]
     for t in terms[1:]:
         out = z3.If(t < out, t, out)
@@ -47,6 +49,7 @@ def zmin(*terms: z3.ArithRef) -> z3.ArithRef:
 
 
 def zmax(*terms: z3.ArithRef) -> z3.ArithRef:
+    """max of the terms, as nested z3 If."""
     out = terms[0]
     for t in terms[1:]:
         out = z3.If(t > out, t, out)
@@ -120,7 +123,9 @@ def step_window(window: Window, a: z3.ArithRef, v: int) -> Window:
 # --- Section 1, signed velocities: (e:adm), (e:dyn-adm1)-(e:adm-cor2) ---------------------
 
 
-def pair_admissible(left: tuple[z3.ArithRef, z3.ArithRef], right: tuple[z3.ArithRef, z3.ArithRef]):
+def pair_admissible(
+    left: tuple[z3.ArithRef, z3.ArithRef], right: tuple[z3.ArithRef, z3.ArithRef]
+) -> z3.BoolRef:
     """(e:adm) for neighbours i_- < i_+: i_+ - i_- > max{0, x_-, -x_+, x_- - x_+}."""
     (i, xl), (j, xr) = left, right
     return z3.And(j - i > 0, j - i > xl, j - i > -xr, j - i > xl - xr)
@@ -133,13 +138,9 @@ def signed_adm(window: Window, v: int) -> z3.BoolRef:
     return z3.And(facts)
 
 
-def reading_rules(reading: str | Rules) -> Rules:
-    return reading if isinstance(reading, Rules) else RULES[reading]
-
-
 def signed_step_window(window: Window, a: z3.ArithRef, v: int, reading: str | Rules) -> Window:
     """(e:dyn-adm1)-(e:adm-cor2) under ``reading`` (spec.signed_step), simultaneously."""
-    rules = reading_rules(reading)
+    rules = rules_of(reading)
     part = trunc_bounded if rules.truncate else floor_bounded
     sites = [i + part(x, v) for i, x in window]  # (e:dyn-adm1)
     vel = [zmin(x + a, real(v)) for _, x in window]  # (e:dyn-adm2)
@@ -148,7 +149,9 @@ def signed_step_window(window: Window, a: z3.ArithRef, v: int, reading: str | Ru
     return list(zip(sites, vel, strict=True))
 
 
-def correct_forward(sites: list, vel: list, rules: Rules) -> list:
+def correct_forward(
+    sites: list[z3.ArithRef], vel: list[z3.ArithRef], rules: Rules
+) -> list[z3.ArithRef]:
     """(e:adm-cor1) x_i -> min{x_i, i_+ - i_- - 1}, where (e:adm) fails or everywhere."""
     out = list(vel)
     for k in range(len(sites) - 1):
@@ -161,7 +164,9 @@ def correct_forward(sites: list, vel: list, rules: Rules) -> list:
     return out
 
 
-def correct_backward(sites: list, vel: list, rules: Rules) -> list:
+def correct_backward(
+    sites: list[z3.ArithRef], vel: list[z3.ArithRef], rules: Rules
+) -> list[z3.ArithRef]:
     """(e:adm-cor2) for negative x_i: max{x_i, +-(i - (i-1)_- - 1 - max{0, x_{(i-1)_-}})}."""
     out = list(vel)
     for k in range(1, len(sites)):
@@ -180,6 +185,7 @@ def fresh_window(size: int, prefix: str = "p") -> Window:
 
 
 def concrete_window(particles: Sequence[tuple[int, Fraction]]) -> Window:
+    """Concrete (site, velocity) pairs as a window of z3 constants."""
     return [(z3.IntVal(i), real(x)) for i, x in particles]
 
 

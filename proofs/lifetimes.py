@@ -1,6 +1,6 @@
 """z3 encodings for Theorem 2.1 (t:life-time): the life-time of a jam (e:life-def), tracked
-as spec.lifetime does, the basin of (eq:life-time-h) and (eq:life-cond) as
-spec.basin_by_theorem reads them, and the corrected basin of ``basin_corrected``.
+as spec.lifetime does, and the basin of each reading in spec.BASIN_CONDITIONS as
+spec.basin_by_theorem computes it (cond "printed", "shifted", "corrected").
 
 The setting is the theorem's: v = 1, 0 < a <= 1, a configuration on the line whose
 particles lie in a window of sites 0..m and whose jam ends at the last site m.  ``w`` is
@@ -15,12 +15,11 @@ particle lies in the window, the sites left of it are holes.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from fractions import Fraction
 
 import z3
-from blank_traffic.spec import HOLE, Config, n_holes, weight
-from blank_traffic.spec import w as weight_fn
-from blank_traffic.spec.jams import at
+from blank_traffic.spec import BASIN_CONDITIONS, HOLE
 
 from .encode import (
     Window,
@@ -86,7 +85,9 @@ def lifetime_terms(window: Window, a: z3.ArithRef, horizon: int) -> tuple[z3.Ari
     return count(flags), z3.Not(flags[-1])
 
 
-def segment_terms(window: Window, k: z3.ArithRef | int, m: int, a: z3.ArithRef, w: int):
+def segment_terms(
+    window: Window, k: z3.ArithRef | int, m: int, a: z3.ArithRef, w: int
+) -> tuple[z3.ArithRef, z3.ArithRef]:
     """(N_h(x[k, m]), W(x[k, m])) by (e:den-fin) and (eq:weight-seg)."""
     n_p = count([i >= k for i, _ in window])
     n_p_before = count([i >= k for i, _ in window[:-1]])
@@ -102,20 +103,18 @@ def value_at(window: Window, site: z3.ArithRef | int) -> z3.ArithRef:
     return out
 
 
-#: (eq:life-cond) x_{k-i} < 1 - i a as printed, and the shifted condition of ``basin_shifted``:
-#: x_{k-1} < 1 - a, x_{k-2} < 1.  Each maps i to the multiple of a subtracted from 1.
-LIFE_COND = {"printed": {1: 1, 2: 2}, "shifted": {1: 1, 2: 0}}
-
-
 def theorem_basin_weight(
     window: Window, m: int, a: z3.ArithRef, w: int, cond: str = "printed"
 ) -> z3.ArithRef:
-    """W(BA) as spec.lifetime_by_theorem: BA = x[k, m] for the largest k <= n with
-    (eq:life-time-h) N_h(x[k, m]) + 1 = W(x[k, m]) and (eq:life-cond) x_{k-i} < 1 - i a,
-    i = 1, 2, searched down to -(W(x[0, m]) + 1) as the spec does; for k = -infinity BA is
-    the whole left tail (the footnote), of weight W(x[0, m]) on the line.
-    ``cond="shifted"``: the condition of ``basin_shifted`` instead."""
-    multiple = LIFE_COND[cond]
+    """W(BA) as spec.lifetime_by_theorem(..., cond): BA = x[k, m] for the largest k <= n
+    with (eq:life-time-h) N_h(x[k, m]) + 1 = W(x[k, m]) and x_{k-i} < 1 - c_i a, i = 1, 2,
+    (c_1, c_2) the ``look_back`` of spec.BASIN_CONDITIONS[cond] ((eq:life-cond) as printed
+    for "printed"), k down to -(W(x[0, m]) + 1) (below, the equation cannot hold); for
+    k = -infinity BA is the whole left tail (the footnote), of weight W(x[0, m]) on the line."""
+    look_back = BASIN_CONDITIONS[cond].look_back
+    if look_back is None:
+        raise ValueError(f"{cond!r} is no condition on (eq:life-time-h): corrected_basin_weight")
+    multiple = dict(zip((1, 2), look_back, strict=True))
     n = jam_start(window)
     _, whole = segment_terms(window, 0, m, a, w)
     basin_weight: z3.ArithRef = whole
@@ -128,8 +127,9 @@ def theorem_basin_weight(
 
 
 def corrected_basin_weight(window: Window, m: int, a: z3.ArithRef, w: int) -> z3.ArithRef:
-    """W(x[k, m]) for the k of ``basin_corrected``: the largest particle site k <= n whose
-    left neighbour q (if any) has N_h(x[q, m]) + w(x_q) > W(x[k, m])."""
+    """W(x[k, m]) for the k of spec.basin_by_theorem(..., cond="corrected"): the largest
+    particle site k <= n whose left neighbour q (if any) has N_h(x[q, m]) + w(x_q) >
+    W(x[k, m])."""
     n = jam_start(window)
     size = len(window)
     out: z3.ArithRef = z3.IntVal(0)
@@ -146,41 +146,11 @@ def corrected_basin_weight(window: Window, m: int, a: z3.ArithRef, w: int) -> z3
     return out
 
 
-def basin_shifted(x: Config, n: int, m: int, a: Fraction) -> int | None:
-    """spec.basin_by_theorem with (eq:life-cond) shifted: the largest k <= n with
-    (eq:life-time-h) and x_{k-1} < 1 - a, x_{k-2} < 1 (None for k = -infinity).  For
-    1/2 <= a <= 1 (w <= 2) this gives tau(J) = W(x[k, m]); not for a < 1/2."""
-    tail = weight(x, 0, m, a) + 1
-    for k in range(n, min(n, 0) - tail - 1, -1):
-        if n_holes(x, k, m) + 1 != weight(x, k, m, a):
-            continue
-        if at(x, k - 1) < 1 - a and at(x, k - 2) < 1:
-            return k
-    return None
-
-
-def basin_corrected(x: Config, n: int, m: int, a: Fraction) -> int:
-    """Corrected Theorem 2.1 (v = 1, 0 < a <= 1), the basin's first site: the largest
-    particle site k <= n such that the nearest particle q < k, if any, arrives too late,
-    N_h(x[q, m]) + w(x_q) > W(x[k, m]).  Then tau(J) = W(x[k, m]) (docs/ERRATA.md, E7).
-
-    N_h(x[q, m]) + w(x_q) is the step at which q, driving freely, reaches the site behind
-    the particles of x[k, m]; W(x[k, m]) is the step at which the last of them leaves."""
-    sites = [i for i in range(min(n, len(x) - 1) + 1) if at(x, i) >= 0]
-    for k in reversed(sites):
-        left = [q for q in sites if q < k]
-        if not left:
-            return k
-        q = left[-1]
-        if n_holes(x, q, m) + weight_fn(at(x, q), a) > weight(x, k, m, a):
-            return k
-    raise ValueError(f"x[{n}, {m}] has no particle at or before site {n}")
-
-
 # --- the checks ------------------------------------------------------------------------------
 
 
-def window_witness(size: int, model: z3.ModelRef, w: int) -> Counterexample:
+def window_witness(size: int, model: z3.ModelRef) -> Counterexample:
+    """The counterexample of a model of ``theorem_query``: the window, a, and its jam."""
     win, a = fresh_window(size), z3.Real("a")
     parts = evaluate(win, model)
     acc = as_fraction(model.eval(a, model_completion=True))
@@ -189,7 +159,7 @@ def window_witness(size: int, model: z3.ModelRef, w: int) -> Counterexample:
     return line_example(x, acc, V, jam=(n, len(x) - 1))
 
 
-def theorem_query(claim: str):
+def theorem_query(claim: str) -> Callable[[tuple[int, int, int, bool]], list[z3.BoolRef]]:
     """Premises and the negated claim for a jam in a window of ``size`` particles, the jam
     ending at site m = length - 1, ceil(1/a) = w; J(t) followed for w (m + 1) steps, the
     spec's proven bound (``corrected``: w * size steps, enough for tau <= W(x[0, m]))."""
@@ -203,7 +173,7 @@ def theorem_query(claim: str):
         if nice:  # a witness easy to read first: a = 1/w, velocities multiples of a
             facts.append(a == real(Fraction(1, w)))
             facts += [z3.ToReal(z3.Int(f"steps{k}")) == x * w for k, (_, x) in enumerate(win)]
-        if claim in LIFE_COND:
+        if BASIN_CONDITIONS[claim].look_back is not None:
             life, ended = lifetime_terms(win, a, w * length)
             basin_weight = theorem_basin_weight(win, m, a, w, claim)
             return facts + [z3.Not(z3.And(ended, life == basin_weight))]
@@ -230,21 +200,26 @@ def theorem_cases(lengths: dict[int, int], nice: bool) -> list[tuple[int, int, i
     ]
 
 
-def theorem_2_1(lengths: dict[int, int], claim: str = "printed", nice: bool = True):
+def theorem_2_1(
+    lengths: dict[int, int], claim: str = "printed", nice: bool = True
+) -> Callable[[Budget], Outcome]:
+    """The check of Theorem 2.1 under the reading ``claim`` (a name in
+    spec.BASIN_CONDITIONS), as ``run(budget)``."""
+
     def run(budget: Budget) -> Outcome:
         """Theorem 2.1 (t:life-time), v = 1: tau(J) = W(BA(J)) (e:life-time) for every jam
         ending at the last site of a line window, every occupancy pattern of the window
         (the particles' sites are symbolic), all real velocities and all real a with
         ceil(1/a) = w, for each w and window length in ``lengths``.  ``claim`` "printed": BA
         from (eq:life-time-h) and (eq:life-cond) as printed (spec.basin_by_theorem);
-        "shifted": (eq:life-cond) as in ``basin_shifted``; "corrected": ``basin_corrected``.
+        "shifted", "corrected": the other readings of spec.BASIN_CONDITIONS.
         Shorter windows are covered too: a pattern with leading holes is a shorter window
         shifted.  ``nice``: try readable witnesses first (for a search expected to refute)."""
         return search(
             budget,
             theorem_cases(lengths, nice),
             theorem_query(claim),
-            lambda case, model: window_witness(case[2], model, case[1]),
+            lambda case, model: window_witness(case[2], model),
             BOUNDED,
         )
 

@@ -5,7 +5,8 @@ spaces; for the signed dynamics a list of ``[site, velocity]`` pairs, velocities
 such as "-1/2"), ``a`` and ``v`` (strings), ``boundary``, and ``jam`` (``[n, m]``) where the
 claim is about a jam; ``steps`` where the claim is about the orbit up to a time.
 ``replay(check_id, counterexample)`` is True when the spec confirms that the claim of the
-check fails there.  Nothing here uses z3: the spec alone decides.
+check fails there.  Nothing here uses z3, nor imports a module that does: the spec alone
+decides (tests/test_rules_proofs.py replays with z3 blocked).
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from fractions import Fraction
 from math import floor
+from typing import TYPE_CHECKING
 
 from blank_traffic.spec import (
     Config,
@@ -27,18 +29,20 @@ from blank_traffic.spec import (
     step,
     travel,
     w,
-    weight,
 )
+from blank_traffic.spec.model import particle_sites
 
-from .lifetimes import basin_corrected, basin_shifted
-from .verdicts import Counterexample
+if TYPE_CHECKING:  # verdicts imports z3; the type alone is needed here
+    from .verdicts import Counterexample
 
 
 def params(cx: Counterexample) -> tuple[Fraction, Fraction]:
+    """(a, v) of a counterexample."""
     return Fraction(cx["a"]), Fraction(cx["v"])
 
 
 def signed_particles(cx: Counterexample) -> tuple[tuple[int, Fraction], ...]:
+    """The signed particles ``((site, velocity), ...)`` of a counterexample."""
     return tuple((int(i), Fraction(x)) for i, x in cx["config"])
 
 
@@ -55,7 +59,7 @@ def fails_order(cx: Counterexample) -> bool:
     """sigma puts two particles on one site or swaps two (spec.sigma would raise)."""
     a, v = params(cx)
     x = parse(cx["config"], a)
-    sites = [i for i, xi in enumerate(x) if xi >= 0]
+    sites = particle_sites(x)
     moved = [i + floor(x[i]) for i in sites]
     return is_admissible(x, v, "line") and any(
         p >= q for p, q in zip(moved, moved[1:], strict=False)
@@ -92,7 +96,7 @@ def fails_vel_lim(cx: Counterexample) -> bool:
     [0, i_+ - i_- + w v]."""
     a, v = params(cx)
     x = parse(cx["config"], a)
-    sites = [i for i, xi in enumerate(x) if xi >= 0]
+    sites = particle_sites(x)
     bound = w(0, a) * v
     for t in range(1, int(cx["steps"]) + 1):
         moved = travel(x, a, v, t, "line")
@@ -104,27 +108,21 @@ def fails_vel_lim(cx: Counterexample) -> bool:
 
 
 def jam_of(cx: Counterexample) -> tuple[Config, int, int, Fraction]:
+    """(x, n, m, a) of a counterexample about the jam x[n, m]."""
     a = Fraction(cx["a"])
     n, m = cx["jam"]
     return parse(cx["config"], a), int(n), int(m), a
 
 
-def fails_theorem_2_1(cx: Counterexample) -> bool:
-    """(e:life-time) tau(J) = W(BA(J)) fails, with BA from (eq:life-time-h), (eq:life-cond)
-    (for k = -infinity the whole left tail, spec.lifetime_by_theorem)."""
-    x, n, m, a = jam_of(cx)
-    return lifetime(x, n, m, a) != lifetime_by_theorem(x, n, m, a)
+def fails_theorem_2_1(cond: str) -> Callable[[Counterexample], bool]:
+    """(e:life-time) tau(J) = W(BA(J)) fails, with BA by the reading ``cond`` of
+    spec.BASIN_CONDITIONS (for k = -infinity the whole left tail, spec.lifetime_by_theorem)."""
 
+    def check(cx: Counterexample) -> bool:
+        x, n, m, a = jam_of(cx)
+        return lifetime(x, n, m, a) != lifetime_by_theorem(x, n, m, a, cond)
 
-def fails_shifted(cx: Counterexample) -> bool:
-    x, n, m, a = jam_of(cx)
-    k = basin_shifted(x, n, m, a)
-    return lifetime(x, n, m, a) != weight(x, min(n, 0) if k is None else k, m, a)
-
-
-def fails_corrected(cx: Counterexample) -> bool:
-    x, n, m, a = jam_of(cx)
-    return lifetime(x, n, m, a) != weight(x, basin_corrected(x, n, m, a), m, a)
+    return check
 
 
 def fails_theorem_4_1_count(cx: Counterexample) -> bool:
@@ -146,12 +144,12 @@ REPLAYS: dict[str, Callable[[Counterexample], bool]] = {
     "signed-collision:literal": fails_signed_collision("literal"),
     "signed-collision:figure": fails_signed_collision("figure"),
     "vel-lim": fails_vel_lim,
-    "thm-2.1": fails_theorem_2_1,
-    "thm-2.1:a<1": fails_theorem_2_1,
-    "thm-2.1:a<1/2": fails_theorem_2_1,
-    "thm-2.1-corrected": fails_corrected,
-    "thm-2.1-shifted-cond": fails_shifted,
-    "thm-2.1-shifted-cond:a<1/2": fails_shifted,
+    "thm-2.1": fails_theorem_2_1("printed"),
+    "thm-2.1:a<1": fails_theorem_2_1("printed"),
+    "thm-2.1:a<1/2": fails_theorem_2_1("printed"),
+    "thm-2.1-corrected": fails_theorem_2_1("corrected"),
+    "thm-2.1-shifted-cond": fails_theorem_2_1("shifted"),
+    "thm-2.1-shifted-cond:a<1/2": fails_theorem_2_1("shifted"),
     "thm-4.1-count": fails_theorem_4_1_count,
 }
 

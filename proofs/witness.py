@@ -4,10 +4,12 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from fractions import Fraction
+from typing import TYPE_CHECKING
 
 from blank_traffic.spec import HOLE, Config, render
 
-from .verdicts import Counterexample
+if TYPE_CHECKING:  # verdicts imports z3; the type alone is needed here
+    from .verdicts import Counterexample
 
 
 def line_config(particles: Sequence[tuple[int, Fraction]], width: int = 0) -> Config:
@@ -22,6 +24,8 @@ def line_config(particles: Sequence[tuple[int, Fraction]], width: int = 0) -> Co
 def line_example(
     x: Config, a: Fraction, v: int, jam: tuple[int, int] | None = None, steps: int | None = None
 ) -> Counterexample:
+    """A counterexample on the line: ``x`` in the paper's notation, a, v, and the jam or
+    the number of steps the claim is about."""
     cx: Counterexample = {
         "config": render(x, a, sep=" "),
         "a": str(a),
@@ -38,6 +42,7 @@ def line_example(
 def signed_example(
     particles: Sequence[tuple[int, Fraction]], a: Fraction, v: int
 ) -> Counterexample:
+    """A counterexample of the signed dynamics: ``[site, velocity]`` pairs, a, v."""
     return {
         "config": [[i, str(x)] for i, x in particles],
         "a": str(a),

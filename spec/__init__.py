@@ -15,6 +15,8 @@ from .averages import (
 )
 from .errors import ClaimViolation, ModelError, NotAdmissible
 from .jams import (
+    BASIN_CONDITIONS,
+    BasinCondition,
     basin_by_dynamics,
     basin_by_theorem,
     jam_history,
@@ -26,16 +28,21 @@ from .jams import (
     w,
     weight,
 )
+from .limits import MAX_MEMORY, MAX_WORK
 from .model import accelerate, check_admissible, is_admissible, orbit, sigma, step
 from .notation import HOLE, Config, Particles, parse, parse_signed, render, render_signed
 from .params import positive, to_fraction
 from .signed import READINGS, RULES, Rules, signed_admissible, signed_step
 
 __all__ = [
+    "BASIN_CONDITIONS",
     "HOLE",
+    "MAX_MEMORY",
+    "MAX_WORK",
     "READINGS",
     "RULES",
     "Rules",
+    "BasinCondition",
     "ClaimViolation",
     "Config",
     "ModelError",

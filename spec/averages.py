@@ -8,27 +8,30 @@ from fractions import Fraction
 from math import floor, gcd
 
 from .errors import ClaimViolation, ModelError
-from .jams import n_particles, w
+from .jams import count_particles, w
+from .limits import MAX_WORK, check_memory
 from .model import (
-    accelerate_unchecked,
     as_config,
     check_admissible,
     check_boundary,
+    check_site,
     check_steps,
-    shift,
+    particle_sites,
+    state_bytes,
+    step_unchecked,
 )
 from .notation import Config
-from .params import RationalLike, positive, to_fraction
+from .params import RationalLike, positive, to_fraction, whole
 
 
 def density(x: Sequence[object], n: int | None = None, m: int | None = None) -> Fraction:
     """(e:den-fin) rho(x[n, m]) = N_p(x[n, m]) / (m - n + 1); by default the whole tuple."""
     config = as_config(x)
-    lo = 0 if n is None else n
-    hi = len(config) - 1 if m is None else m
+    lo = 0 if n is None else check_site(n, "n")
+    hi = len(config) - 1 if m is None else check_site(m, "m")
     if hi < lo:
         raise ModelError(f"segment x[{lo}, {hi}] is empty; the density needs n <= m")
-    return Fraction(n_particles(config, lo, hi), hi - lo + 1)
+    return Fraction(count_particles(config, lo, hi), hi - lo + 1)
 
 
 def travel(
@@ -44,19 +47,19 @@ def travel(
     distance is the sum of those parts along the orbit.
     """
     check_boundary(boundary)
-    check_steps(steps)
+    count = check_steps(steps)
     acc, vmax = positive(a, "a"), positive(v, "v")
     state = check_admissible(x, vmax, boundary)
-    owner = {site: r for r, site in enumerate(i for i, xi in enumerate(state) if xi >= 0)}
+    owner = {site: r for r, site in enumerate(particle_sites(state))}
     covered = [0] * len(owner)
-    for _ in range(steps):
+    for _ in range(count):
         moved = {}
         for site, rank in owner.items():
             d = floor(state[site])
             covered[rank] += d
             moved[(site + d) % len(state) if boundary == "ring" else site + d] = rank
         owner = moved
-        state = accelerate_unchecked(shift(state, boundary), acc, vmax, boundary)
+        state = step_unchecked(state, acc, vmax, boundary)
     return tuple(covered)
 
 
@@ -69,23 +72,45 @@ def space_average_velocity(x: Sequence[object]) -> Fraction:
     return Fraction(sum(moves), len(moves))
 
 
-def time_average_velocity(x: Sequence[object], a: RationalLike, v: RationalLike = 1) -> Fraction:
+def time_average_velocity(
+    x: Sequence[object],
+    a: RationalLike,
+    v: RationalLike = 1,
+    *,
+    max_steps: int | None = None,
+    max_memory: int | None = None,
+) -> Fraction:
     """lim L(x, i, t)/t on a ring, exactly; checked equal for every particle (Lemma 2.2).
 
     The orbit of a ring is eventually periodic: x(t0 + p) = x(t0).  Over one period the
     particles advance r L sites in all, so particle i then stands where particle i + r
     stood; after K = N / gcd(N, r) periods every particle has covered K r L / N sites.
+
+    Every visited state is kept until one repeats, at most ``max_steps`` of them (default
+    ``limits.MAX_WORK // L``; the transient grows like L / a, so a tiny a needs more);
+    a ModelError says so when the orbit has not repeated by then.  Keeping them must fit in
+    ``max_memory`` bytes (default ``limits.MAX_MEMORY``), checked before the first step.
     """
     acc, vmax = positive(a, "a"), positive(v, "v")
     state = check_admissible(x, vmax, "ring")
-    count = sum(1 for xi in state if xi >= 0)
+    count = len(particle_sites(state))
     if count == 0:
         raise ModelError("the ring has no particles; the time average velocity needs one")
+    default = max(1, MAX_WORK // len(state))
+    cap = default if max_steps is None else whole(max_steps, "max_steps", least=1)
+    check_memory(
+        cap * (state_bytes(state) + 100), f"time_average_velocity: {cap} states", max_memory
+    )
     seen: dict[Config, int] = {}
     t = 0
     while state not in seen:
+        if t >= cap:
+            raise ModelError(
+                f"max_steps: the orbit did not repeat within {cap} steps (default "
+                f"spec.MAX_WORK // L = {default}); pass a larger max_steps"
+            )
         seen[state] = t
-        state = accelerate_unchecked(shift(state, "ring"), acc, vmax, "ring")
+        state = step_unchecked(state, acc, vmax, "ring")
         t += 1
     period = t - seen[state]
     total = sum(travel(state, acc, vmax, period, "ring"))

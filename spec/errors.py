@@ -1,4 +1,4 @@
-"""The one error hierarchy of blank-traffic (DESIGN.md, Errors)."""
+"""The one error hierarchy of blank-traffic (docs/DESIGN.md, Errors)."""
 
 from __future__ import annotations
 
@@ -13,6 +13,7 @@ class NotAdmissible(ModelError):
     def __init__(self, site: int, message: str) -> None:
         super().__init__(f"site {site}: {message}")
         self.site = site
+        self.reason = message
 
 
 class ClaimViolation(AssertionError):

@@ -11,13 +11,27 @@ from collections.abc import Sequence
 from fractions import Fraction
 
 from .errors import ModelError
-from .params import RationalLike, positive, to_fraction
+from .limits import check_memory
+from .params import RationalLike, positive, to_fraction, whole
 
 #: The entry of a hole (Section 1: holes are set to -1).
 HOLE = Fraction(-1)
 
 Config = tuple[Fraction, ...]
 Particles = tuple[tuple[int, Fraction], ...]
+
+
+#: The digits of the notation (ASCII only: "٣" or a full-width "０" is not a velocity).
+DIGITS = frozenset("0123456789")
+
+
+def _text(text: object) -> str:
+    if not isinstance(text, str):
+        raise ModelError(
+            f"text must be a str in the paper's notation such as '01..1.', got "
+            f"{type(text).__name__} {text!r:.40}"
+        )
+    return text
 
 
 def _tokens(text: str) -> list[str]:
@@ -42,7 +56,7 @@ def _velocity(token: str, a: Fraction, site: int) -> Fraction:
         return sign * a
     canonical = all(part == "0" or not part.startswith("0") for part in body.split("/"))
     try:
-        if body and canonical and body != "-0" and all(ch.isdigit() or ch == "/" for ch in body):
+        if body and canonical and body != "-0" and all(ch in DIGITS or ch == "/" for ch in body):
             value = sign * to_fraction(body, f"site {site}")
             if not (sign < 0 and value == 0):
                 return value
@@ -58,7 +72,7 @@ def parse(text: str, a: RationalLike) -> Config:
     """A configuration (Section 1, nonnegative velocities, holes -1) from the paper's notation."""
     acc = positive(a, "a")
     config = []
-    for site, token in enumerate(_tokens(text)):
+    for site, token in enumerate(_tokens(_text(text))):
         if token == ".":
             config.append(HOLE)
             continue
@@ -75,9 +89,10 @@ def parse(text: str, a: RationalLike) -> Config:
 def parse_signed(text: str, a: RationalLike, origin: int = 0) -> Particles:
     """Signed particles ``((site, velocity), ...)`` from a row such as Fig. 2's first line."""
     acc = positive(a, "a")
+    start = whole(origin, "origin", least=None)
     return tuple(
-        (origin + site, _velocity(token, acc, site))
-        for site, token in enumerate(_tokens(text))
+        (start + site, _velocity(token, acc, site))
+        for site, token in enumerate(_tokens(_text(text)))
         if token != "."
     )
 
@@ -100,8 +115,16 @@ def _join(tokens: list[str], sep: str | None) -> str:
 
 def render(x: Sequence[Fraction], a: RationalLike, sep: str | None = None) -> str:
     """The paper's notation for a configuration: compact when every token is one character."""
+    from .model import as_config  # model imports this module
+
     acc = positive(a, "a")
-    return _join(["." if xi == HOLE else _token(Fraction(xi), acc) for xi in x], sep)
+    return _join(["." if xi == HOLE else _token(xi, acc) for xi in as_config(x)], _sep(sep))
+
+
+def _sep(sep: object) -> str | None:
+    if sep is not None and not isinstance(sep, str):
+        raise ModelError(f"sep must be a str such as ' ' or None, got {sep!r}")
+    return sep
 
 
 def render_signed(
@@ -112,9 +135,15 @@ def render_signed(
     sep: str | None = None,
 ) -> str:
     """Sites ``start..stop-1`` of a signed configuration in the paper's notation (Fig. 2)."""
+    from .signed import as_particles  # signed imports this module
+
     acc = positive(a, "a")
-    row = ["."] * (stop - start)
-    for site, velocity in particles:
-        if start <= site < stop:
-            row[site - start] = _token(Fraction(velocity), acc)
-    return _join(row, sep)
+    lo, hi = whole(start, "start", least=None), whole(stop, "stop", least=None)
+    if hi < lo:
+        raise ModelError(f"stop = {hi} is below start = {lo}; render sites start..stop-1")
+    check_memory(8 * (hi - lo), f"render_signed: a row of {hi - lo} sites")
+    row = ["."] * (hi - lo)
+    for site, velocity in as_particles(particles):
+        if lo <= site < hi:
+            row[site - lo] = _token(velocity, acc)
+    return _join(row, _sep(sep))

@@ -1,9 +1,16 @@
-"""Exact parameters: the acceleration a, the maximal velocity v, velocities (DESIGN.md)."""
+"""Exact parameters: the acceleration a, the maximal velocity v, velocities (docs/DESIGN.md),
+and the whole numbers the API takes (steps, horizons, sites).
+
+Everything here is checked cheaply before any arithmetic: a string is read only when it is
+short, ASCII, and its exponent (``1e5``) is small, so no Fraction with a billion digits is
+ever computed.
+"""
 
 from __future__ import annotations
 
+import re
 from fractions import Fraction
-from numbers import Rational
+from numbers import Integral, Rational
 
 from .errors import ModelError
 
@@ -14,6 +21,12 @@ MAX_FLOAT_DENOMINATOR = 1024
 #: Numerators and denominators are refused beyond this many digits (they could not be
 #: printed in the paper's notation, and no configuration needs them).
 MAX_DIGITS = 100
+
+#: A number as a string: an integer, a ratio p/q, or a decimal with an optional exponent
+#: (the forms Fraction reads), ASCII digits only.
+_NUMBER = re.compile(
+    r"[+-]?(?:[0-9]+(?:/[0-9]+)?|(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE](?P<exp>[+-]?[0-9]+))?)"
+)
 
 
 def to_fraction(value: object, name: str) -> Fraction:
@@ -32,7 +45,7 @@ def _exact(value: object, name: str) -> Fraction:
         raise ModelError(f"{name}: {value!r} is a bool; pass a number such as 1 or '1/2'")
     if isinstance(value, Fraction):
         return value
-    if isinstance(value, (int, Rational)):
+    if isinstance(value, (Integral, Rational)):
         return Fraction(int(value.numerator), int(value.denominator))
     if isinstance(value, float):
         if value != value or value in (float("inf"), float("-inf")):
@@ -46,15 +59,32 @@ def _exact(value: object, name: str) -> Fraction:
             )
         return exact
     if isinstance(value, str):
-        if len(value) > 2 * MAX_DIGITS + 2:
-            raise ModelError(f"{name}: {value[:20]!r}... is too long to be a parameter")
-        try:
-            return Fraction(value.strip())
-        except (ValueError, ZeroDivisionError):
-            raise ModelError(
-                f"{name}: cannot read {value!r} as a number; write e.g. '1/3', '2' or '0.25'"
-            ) from None
+        return _from_text(value, name)
     raise ModelError(f"{name}: expected a number or a string such as '1/3', got {value!r}")
+
+
+def _from_text(value: str, name: str) -> Fraction:
+    """A short ASCII number string, refused before Fraction could compute 10^exponent."""
+    if len(value) > 2 * MAX_DIGITS + 2:
+        raise ModelError(f"{name}: {value[:20]!r}... is too long to be a parameter")
+    text = value.strip()
+    found = _NUMBER.fullmatch(text) if text.isascii() else None
+    if found is None:
+        raise ModelError(
+            f"{name}: cannot read {value!r} as a number; write e.g. '1/3', '2' or '0.25' "
+            "(ASCII digits)"
+        )
+    exponent = found.group("exp")
+    if exponent is not None and abs(int(exponent)) > MAX_DIGITS:
+        raise ModelError(
+            f"{name}: the exponent of {value!r} is beyond +-{MAX_DIGITS}; use a smaller number"
+        )
+    try:
+        return Fraction(text)
+    except (ValueError, ZeroDivisionError):
+        raise ModelError(
+            f"{name}: cannot read {value!r} as a number; write e.g. '1/3', '2' or '0.25'"
+        ) from None
 
 
 def positive(value: object, name: str) -> Fraction:
@@ -63,3 +93,15 @@ def positive(value: object, name: str) -> Fraction:
     if q <= 0:
         raise ModelError(f"{name} must be positive, got {q}; pass e.g. {name}=1 or {name}='1/2'")
     return q
+
+
+def whole(value: object, name: str, least: int | None = 0) -> int:
+    """An integer (int or any numbers.Integral, e.g. numpy.int64; not bool) >= ``least``
+    (no lower bound for None), as an int; else a one-line ModelError naming ``name``."""
+    if isinstance(value, bool) or not isinstance(value, Integral):
+        bound = "" if least is None else f" >= {least}"
+        raise ModelError(f"{name} must be a whole number{bound}, got {value!r}")
+    number = int(value)
+    if least is not None and number < least:
+        raise ModelError(f"{name} must be a whole number >= {least}, got {value!r}")
+    return number

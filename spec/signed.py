@@ -23,8 +23,9 @@ from fractions import Fraction
 from math import floor, trunc
 
 from .errors import ModelError, NotAdmissible
+from .model import entries
 from .notation import Particles
-from .params import RationalLike, positive, to_fraction
+from .params import RationalLike, positive, to_fraction, whole
 
 
 @dataclass(frozen=True)
@@ -46,14 +47,21 @@ READINGS = tuple(RULES)
 def as_particles(particles: Sequence[Sequence[object]]) -> Particles:
     """Validate the representation: (int site, rational velocity) pairs."""
     out = []
-    for k, pair in enumerate(particles):
-        if len(pair) != 2:
+    for k, pair in enumerate(entries(particles, "particles")):
+        if isinstance(pair, (str, bytes)) or not isinstance(pair, Sequence) or len(pair) != 2:
             raise ModelError(f"particle {k}: expected a (site, velocity) pair, got {pair!r}")
-        site, velocity = pair
-        if isinstance(site, bool) or not isinstance(site, int):
-            raise ModelError(f"particle {k}: site {site!r} is not an integer")
-        out.append((site, to_fraction(velocity, f"site {site} velocity")))
+        site = whole(pair[0], f"particle {k}: site", least=None)
+        out.append((site, to_fraction(pair[1], f"site {site} velocity")))
     return tuple(out)
+
+
+def rules_of(reading: object) -> Rules:
+    """The Rules of ``reading``: a name in READINGS, or Rules for a variant."""
+    if isinstance(reading, Rules):
+        return reading
+    if isinstance(reading, str) and reading in RULES:
+        return RULES[reading]
+    raise ModelError(f"reading must be 'literal' or 'figure' (or a spec.Rules), got {reading!r}")
 
 
 def pair_admissible(left: tuple[int, Fraction], right: tuple[int, Fraction]) -> bool:
@@ -63,6 +71,7 @@ def pair_admissible(left: tuple[int, Fraction], right: tuple[int, Fraction]) -> 
 
 
 def signed_violation(particles: Particles, v: Fraction) -> tuple[int, str] | None:
+    """The first (site, reason) where |x_i| <= v or (e:adm) fails, or None."""
     for site, velocity in particles:
         if abs(velocity) > v:
             return site, f"|velocity| = {abs(velocity)} exceeds v = {v}; lower it to at most {v}"
@@ -100,12 +109,7 @@ def signed_step(
     the literal reading it may be inadmissible, even with two particles on one site
     (docs/ERRATA.md), and is returned as the rules produce it.
     """
-    if isinstance(reading, Rules):
-        rules = reading
-    elif reading in RULES:
-        rules = RULES[reading]
-    else:
-        raise ModelError(f"reading must be 'literal' or 'figure', got {reading!r}")
+    rules = rules_of(reading)
     acc, vmax = positive(a, "a"), positive(v, "v")
     state = as_particles(particles)
     found = signed_violation(state, vmax)

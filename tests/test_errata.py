@@ -7,7 +7,6 @@ import itertools
 from fractions import Fraction
 
 import pytest
-from blank_traffic.proofs.lifetimes import basin_corrected
 from blank_traffic.spec import (
     HOLE,
     basin_by_dynamics,
@@ -131,13 +130,13 @@ def small_windows(a: Fraction, size: int) -> list[tuple[Fraction, ...]]:
 
 @pytest.mark.parametrize("a", [HALF, THIRD, Fraction(1)])
 def test_corrected_theorem_2_1_on_every_small_window(a: Fraction) -> None:
-    """E7: the corrected Theorem 2.1 (``basin_corrected``) gives the life-time of every jam
+    """E7: the corrected Theorem 2.1 (cond "corrected") gives the life-time of every jam
     of every admissible window of 1..5 sites with the velocities of ``small_windows``; the
     theorem as printed does not."""
     printed_wrong = 0
     for size in range(1, 6):
         for x in small_windows(a, size):
             for n, m in jams(x):
-                assert weight(x, basin_corrected(x, n, m, a), m, a) == lifetime(x, n, m, a)
+                assert lifetime_by_theorem(x, n, m, a, "corrected") == lifetime(x, n, m, a)
                 printed_wrong += lifetime_by_theorem(x, n, m, a) != lifetime(x, n, m, a)
     assert printed_wrong > 0

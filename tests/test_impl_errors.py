@@ -56,6 +56,75 @@ def test_any_input_same_result_or_same_error_as_spec(
             assert "exceeds the int64 limit" in got[1]
 
 
+@settings(max_examples=150, deadline=None, derandomize=True)
+@given(
+    data=st.data(),
+    length=st.integers(1, 8),
+    scale=st.sampled_from([1, 2, 3]),
+    v=st.sampled_from([1, 2, "3/2"]),
+    boundary=st.sampled_from(["ring", "line"]),
+)
+def test_from_arrays_same_result_or_same_error_as_spec(
+    data: st.DataObject, length: int, scale: int, v: object, boundary: str
+) -> None:
+    """Particle arrays (sites sorted and distinct, any velocities): the configuration the
+    spec reads, or the spec's own NotAdmissible (site and message)."""
+    positions = sorted(data.draw(st.sets(st.integers(0, length - 1))))
+    entry = st.integers(-1, 3 * scale + 1).filter(lambda x: x != -scale)  # -1 would be a hole
+    velocities = data.draw(st.lists(entry, min_size=len(positions), max_size=len(positions)))
+    config = [spec.HOLE] * length
+    for i, x in zip(positions, velocities, strict=True):
+        config[i] = Fraction(x, scale)
+    expected = outcome(spec.check_admissible, config, v, boundary)
+    for backend in BACKENDS:
+        kind = impl.Ring if boundary == "ring" else impl.Line
+        got = outcome(kind.from_arrays, positions, velocities, length, 1, v, scale, backend=backend)
+        if isinstance(expected, tuple) and expected and isinstance(expected[0], type):
+            assert got == expected
+        else:
+            assert isinstance(got, impl.Chain) and got.to_config() == expected
+
+
+@settings(max_examples=150, deadline=None, derandomize=True)
+@given(
+    rows=st.integers(1, 4).flatmap(
+        lambda length: st.lists(
+            st.lists(st.integers(-1, 7), min_size=length, max_size=length), min_size=1, max_size=4
+        )
+    ),
+    q=st.sampled_from([1, 2, 3]),
+    vq=st.sampled_from([1, 2, 3, 4, 6]),
+)
+def test_batch_same_result_or_same_error_as_spec(rows: list[list[int]], q: int, vq: int) -> None:
+    """batch_step and batch_run: the spec's step of every row, or the spec's NotAdmissible
+    for the first row the spec refuses (its site and message, the row named)."""
+    configs = [tuple(spec.HOLE if e == -1 else Fraction(e, q) for e in row) for row in rows]
+    a, v = Fraction(1, q), Fraction(vq, q)
+    first = next(
+        (
+            (r, outcome(spec.check_admissible, x, v, "ring"))
+            for r, x in enumerate(configs)
+            if not spec.is_admissible(x, v, "ring")
+        ),
+        None,
+    )
+    for backend in BACKENDS:
+        for got in (
+            outcome(impl.batch_step, np.array(rows), 1, q, vq, backend=backend),
+            outcome(impl.batch_run, np.array(rows), 1, q, vq, np.int64(2), backend=backend),
+        ):
+            if first is None:
+                assert isinstance(got, np.ndarray) and got.shape == np.array(rows).shape
+                continue
+            r, (kind, message) = first
+            assert got == (kind, f"{message} (row {r} of the batch)")
+    if first is None:
+        once = impl.from_batch(impl.batch_step(np.array(rows), 1, q, vq), q)
+        twice = impl.from_batch(impl.batch_run(np.array(rows), 1, q, vq, 2), q)
+        assert once == [spec.step(x, a, v) for x in configs]
+        assert twice == [spec.orbit(x, a, v, 2)[-1] for x in configs]
+
+
 def one_line(err: pytest.ExceptionInfo[BaseException]) -> str:
     message = str(err.value)
     assert "\n" not in message and message
@@ -126,7 +195,7 @@ def test_inadmissible_batch_rows_are_named(backend: str) -> None:
         ([0, 2], [0, 5], 4, "outside [0, v]"),
         ([0, 2], [-1, 0], 4, "outside [0, v]"),
         ([0, 1], [1, 0], 4, "next particle is at site 1"),
-        ([0, 3], [0, 1], 4, "next particle is at site 4"),
+        ([0, 3], [0, 1], 4, "next particle is at site 0"),  # site 4 wraps to 0
         ([0.0, 1.0], [0, 0], 4, "1-D array of integers"),
         ([0, 1], [0], 4, "one velocity per particle"),
         ([[0, 1]], [[0, 0]], 4, "1-D array of integers"),

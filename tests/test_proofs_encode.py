@@ -120,7 +120,7 @@ def a_in_range(rng: random.Random, w: int) -> Fraction:
 
 
 def test_lifetime_and_basin_encodings_are_the_spec() -> None:
-    """spec.lifetime, spec.basin_by_theorem with spec.weight, and basin_corrected."""
+    """spec.lifetime and spec.lifetime_by_theorem under every cond of BASIN_CONDITIONS."""
     rng = random.Random(RNG_SEED)
     for _ in range(CASES):
         w = rng.randint(1, 4)
@@ -137,12 +137,10 @@ def test_lifetime_and_basin_encodings_are_the_spec() -> None:
         basin_weight = lt.theorem_basin_weight(win, m, acc, w)
         assert enc.as_fraction(basin_weight) == spec.lifetime_by_theorem(x, n, m, a)
         basin_weight = lt.theorem_basin_weight(win, m, acc, w, "shifted")
-        k = lt.basin_shifted(x, n, m, a)
-        assert enc.as_fraction(basin_weight) == spec.weight(x, min(n, 0) if k is None else k, m, a)
-        corrected = lt.basin_corrected(x, n, m, a)
-        assert enc.as_fraction(lt.corrected_basin_weight(win, m, acc, w)) == spec.weight(
-            x, corrected, m, a
-        )
+        assert enc.as_fraction(basin_weight) == spec.lifetime_by_theorem(x, n, m, a, "shifted")
+        assert enc.as_fraction(
+            lt.corrected_basin_weight(win, m, acc, w)
+        ) == spec.lifetime_by_theorem(x, n, m, a, "corrected")
 
 
 def test_a_range_is_ceil_of_one_over_a() -> None:
@@ -168,8 +166,8 @@ def test_corrected_theorem_beyond_the_z3_bound() -> None:
         a = a_in_range(rng, w)
         x = random_jam_window(rng, rng.randint(6, 14), a)
         n, m = next(j for j in spec.jams(x) if j[1] == len(x) - 1)
-        k = lt.basin_corrected(x, n, m, a)
-        assert spec.lifetime(x, n, m, a) == spec.weight(x, k, m, a), (spec.render(x, a, " "), a)
+        life = spec.lifetime_by_theorem(x, n, m, a, "corrected")
+        assert spec.lifetime(x, n, m, a) == life, (spec.render(x, a, " "), a)
 
 
 def test_fd_expressions_are_the_spec() -> None:

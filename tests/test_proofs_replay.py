@@ -73,7 +73,7 @@ def test_theorem_2_1_witnesses(config: str, a: str, jam: tuple, life: int, k: in
     cx = {"config": config, "a": a, "v": "1", "boundary": "line", "jam": [n, m]}
     assert replay("thm-2.1", cx)
     assert not replay("thm-2.1-corrected", cx)
-    assert spec.weight(x, lifetimes.basin_corrected(x, n, m, a), m, a) == life
+    assert spec.lifetime_by_theorem(x, n, m, a, "corrected") == life
 
 
 def test_signed_literal_witnesses() -> None:
