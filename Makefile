@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: install test verify lint proofs bench clean
+.PHONY: install test verify lint proofs bench clean dist wheel-check
 
 install: $(STAMP)
 
@@ -25,7 +25,16 @@ lint: install
 proofs: install
 	$(BIN)/blank-traffic prove --check-manifest --json proofs-report.json
 
-verify: install lint test proofs
+# The sdist and the wheel, in dist/.
+dist: install
+	rm -rf dist
+	$(BIN)/python -m build --outdir dist .
+
+# The wheel installed into fresh virtual environments outside the repository (.ci/wheel-check.sh).
+wheel-check: dist
+	PYTHON=$(PYTHON) .ci/wheel-check.sh
+
+verify: install lint test proofs wheel-check
 
 bench: install
 	$(BIN)/python bench/run.py

@@ -1,7 +1,7 @@
 """``make bench``: the engine's speed as ratios to baselines measured in the same run.
 
 (i)   particle-updates/s of ``impl.Ring`` on N = 10^6, L = 3 10^6, a = 1/3, v = 1, 100
-      steps, and the ratio to the naive numpy step (``naive.py``);
+      steps, and the ratio to the naive numpy step (``bench/naive.py``);
 (ii)  the ratio to ``spec.step`` on a ring of 10^3 sites;
 (iii) site-updates/s of ``impl.batch_run`` on B = 10^5 rings of L = 16;
 (iv)  the copy bound: ``numpy.copyto`` of the engine's two state arrays, per step, and

@@ -1,6 +1,6 @@
 """blank-traffic: reference implementation of M. Blank's deterministic traffic-flow model.
 
-Layers (DESIGN.md): ``blank_traffic.spec`` (the paper, exact), ``blank_traffic.impl``
+Layers (docs/DESIGN.md): ``blank_traffic.spec`` (the paper, exact), ``blank_traffic.impl``
 (the fast engine), ``blank_traffic.proofs`` (z3 and sympy checks).
 """
 

@@ -1,4 +1,4 @@
-"""blank_traffic.impl: the fast exact engine, held equal to the spec (DESIGN.md).
+"""blank_traffic.impl: the fast exact engine, held equal to the spec (docs/DESIGN.md).
 
 - ``step(x, a, v, boundary)``, ``run(x, a, v, steps, boundary)``: spec configurations in
   and out (tuples of Fractions, hole -1), interchangeable with ``spec.step``.

@@ -1,1 +1,1 @@
-"""blank_traffic.proofs (see DESIGN.md)."""
+"""blank_traffic.proofs (see docs/DESIGN.md)."""

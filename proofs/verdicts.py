@@ -1,4 +1,4 @@
-"""Verdicts of formal checks (DESIGN.md): the record of one check, and z3 queries run under
+"""Verdicts of formal checks (docs/DESIGN.md): the record of one check, and z3 queries run under
 a time budget.  A timeout or a solver that gives up is ``unknown``, never a success."""
 
 from __future__ import annotations

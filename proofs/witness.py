@@ -1,4 +1,4 @@
-"""Counterexamples in the form the JSON report and the spec read (see replay.py)."""
+"""Counterexamples in the form the JSON report and the spec read (see proofs/replay.py)."""
 
 from __future__ import annotations
 
