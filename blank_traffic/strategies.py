@@ -24,6 +24,7 @@ from math import floor
 from hypothesis import strategies as st
 
 from blank_traffic.spec import HOLE, Config
+from blank_traffic.spec.model import check_boundary
 
 __all__ = [
     "accelerations",
@@ -94,8 +95,23 @@ def velocities(
     ).map(admissible)
 
 
-@st.composite
 def admissible_configs(
+    a: Fraction,
+    v: Fraction,
+    boundary: str = "ring",
+    min_size: int = 0,
+    max_size: int = 20,
+    max_denominator: int = 12,
+) -> st.SearchStrategy[Config]:
+    """An admissible configuration (e:adm-pos) for ``boundary`` "ring" or "line" of
+    ``min_size``..``max_size`` sites; the density varies from empty to full.  A boundary
+    other than "ring" or "line" is refused here, when the strategy is made."""
+    check_boundary(boundary)
+    return _admissible_configs(a, v, boundary, min_size, max_size, max_denominator)
+
+
+@st.composite
+def _admissible_configs(
     draw: st.DrawFn,
     a: Fraction,
     v: Fraction,
@@ -120,8 +136,22 @@ def admissible_configs(
     return tuple(config)
 
 
-@st.composite
 def model_inputs(
+    boundary: str = "ring",
+    min_size: int = 0,
+    max_size: int = 20,
+    max_denominator: int = 12,
+    v_values: Sequence[int | Fraction] = MAX_VELOCITIES,
+) -> st.SearchStrategy[tuple[Config, Fraction, Fraction]]:
+    """(x, a, v): a random acceleration (a > 1 included, denominators up to
+    ``max_denominator``), v from ``v_values`` and an admissible x for them.  A boundary
+    other than "ring" or "line" is refused here, when the strategy is made."""
+    check_boundary(boundary)
+    return _model_inputs(boundary, min_size, max_size, max_denominator, v_values)
+
+
+@st.composite
+def _model_inputs(
     draw: st.DrawFn,
     boundary: str = "ring",
     min_size: int = 0,

@@ -25,7 +25,7 @@ from blank_traffic.spec.model import (
 from blank_traffic.spec.params import RationalLike
 
 from .backend import kernels
-from .state import CHUNK_WORK, check_whole
+from .state import CHUNK_STEPS, CHUNK_WORK, check_whole
 from .units import INT64_MAX, Units, check_gaps, denominator_lcm, make_units
 
 
@@ -102,7 +102,7 @@ def batch_run(
     if count and array.size:
         m, k = units.magic()
         run = kernels(backend).batch_run
-        chunk = max(1, CHUNK_WORK // array.size)
+        chunk = max(1, min(CHUNK_STEPS, CHUNK_WORK // array.size))
         done = 0
         while done < count:  # in chunks, so that Ctrl-C is seen between them
             now = min(chunk, count - done)

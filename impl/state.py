@@ -31,13 +31,16 @@ from .units import INT64_MAX, Units, check_gaps, check_int64, check_travel, unit
 
 S = TypeVar("S", bound="Chain")
 
-#: Particle updates per kernel call of ``run`` (a few milliseconds compiled): between
-#: calls Python sees Ctrl-C.
+#: Particle updates, and steps, per kernel call of ``run`` (milliseconds compiled, well
+#: under a second with numpy): between calls Python sees Ctrl-C.
 CHUNK_WORK = 2 * 10**7
+CHUNK_STEPS = 2**16
 
-#: Particle updates ``Ring.time_average_velocity`` spends by default looking for the
-#: period (about ten seconds compiled); ``max_steps=`` lifts it.
-MAX_WORK = 10**10
+#: Work ``Ring.time_average_velocity`` spends by default looking for the period, in
+#: particle updates with STEP_COST more for each step (about a minute compiled);
+#: ``max_steps=`` lifts it.
+MAX_WORK = 10**11
+STEP_COST = 64
 
 _NONE = np.empty(0, np.int64)
 
@@ -190,7 +193,7 @@ class Chain:
         m, k = u.magic()
         moved = np.zeros(count, np.int64) if record else _NONE
         jams = np.zeros(count, np.int64) if record else _NONE
-        chunk = max(1, CHUNK_WORK // max(1, self.n_particles))
+        chunk = max(1, min(CHUNK_STEPS, CHUNK_WORK // max(1, self.n_particles)))
         done = 0
         try:
             while done < count:
@@ -300,7 +303,7 @@ class Ring(Chain):
         requested = None if max_steps is None else check_whole(max_steps, "max_steps", least=1)
         if not self.n_particles:
             raise ModelError("the ring has no particles; the time average velocity needs one")
-        default = max(1, MAX_WORK // self.n_particles)
+        default = max(1, MAX_WORK // (self.n_particles + STEP_COST))
         u = self.units
         reach = int(self.positions.max()) + self.length
         limit = min(
@@ -315,7 +318,7 @@ class Ring(Chain):
         if period < 0:
             raise ModelError(
                 f"max_steps: the orbit did not repeat within {cap} steps (default "
-                f"impl MAX_WORK // N = {default}); pass a larger max_steps"
+                f"impl MAX_WORK // (N + {STEP_COST}) = {default}); pass a larger max_steps"
             )
         if int(total) % self.length:
             raise ClaimViolation(

@@ -166,6 +166,7 @@ def lifetime(
     any horizon.
     """
     acc = positive(a, "a")
+    check_site(n, "n")
     lead = check_site(m, "m")
     limit = lifetime_bound(lead, acc) if horizon is None else check_steps(horizon, "horizon")
     count = sum(1 for _ in jam_history(x, n, lead, acc, v, limit))

@@ -1,7 +1,7 @@
 """Every repository path cited in a docstring, the README or docs/*.md resolves inside the
-repository, written from its root (docs/DESIGN.md, never the bare file name).  A token counts as a citation when it contains a "/" or when a file of that
-name exists somewhere in the repository; names of files a command writes (report.json)
-are neither."""
+repository, written from its root (docs/DESIGN.md, never the bare file name).  A token
+counts as a citation when it contains a "/" or when a file of that name exists somewhere
+in the repository; names of files a command writes (report.json) are neither."""
 
 from __future__ import annotations
 
