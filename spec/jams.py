@@ -13,12 +13,14 @@ from fractions import Fraction
 from math import ceil
 
 from .errors import ModelError
+from .limits import MAX_WORK
 from .model import (
     as_config,
     check_admissible,
     check_boundary,
     check_site,
     check_steps,
+    entries,
     particle_sites,
     step_unchecked,
 )
@@ -163,14 +165,37 @@ def lifetime(
     is one less (docs/ERRATA.md, E5).  ``horizon`` defaults to the proven bound w (m + 1),
     so for v >= 1 the default never gives None; a smaller horizon gives None when J
     outlives it.  For v < 1 no particle ever reaches velocity 1 and every jam outlives
-    any horizon.
+    any horizon.  With the default horizon the work is capped (``within_work``); an
+    explicit horizon is followed however far it is.
     """
     acc = positive(a, "a")
     check_site(n, "n")
     lead = check_site(m, "m")
-    limit = lifetime_bound(lead, acc) if horizon is None else check_steps(horizon, "horizon")
-    count = sum(1 for _ in jam_history(x, n, lead, acc, v, limit))
+    raw = entries(x)
+    if horizon is None:
+        limit = lifetime_bound(lead, acc)
+        history = within_work(jam_history(raw, n, lead, acc, v, limit), len(raw), limit)
+    else:
+        limit = check_steps(horizon, "horizon")
+        history = jam_history(raw, n, lead, acc, v, limit)
+    count = sum(1 for _ in history)
     return count if count <= limit else None
+
+
+def within_work(
+    history: Iterator[tuple[Config, JamSegment]], size: int, bound: int
+) -> Iterator[tuple[Config, JamSegment]]:
+    """``history`` (of a jam that ends within ``bound`` steps, the proven bound), refused
+    with a ModelError once it has cost ``limits.MAX_WORK`` site updates: for a tiny a the
+    bound w (m + 1) is huge, and so may be the life-time."""
+    cap = max(1, MAX_WORK // max(1, size))
+    for t, pair in enumerate(history):
+        if t > cap:
+            raise ModelError(
+                f"horizon: J(t) is still alive after {cap} steps (spec.MAX_WORK // L) and may "
+                f"live up to w (m + 1) = {bound}; pass horizon= to follow it that far"
+            )
+        yield pair
 
 
 # --- Theorem 2.1: the basin of attraction, as printed and as corrected ----------------------
@@ -315,7 +340,8 @@ def basin_by_dynamics(
     sites = particle_sites(initial)
     members: set[int] = set()
     bound = lifetime_bound(check_site(m, "m"), acc)
-    for state, (start, lead) in jam_history(initial, n, m, acc, v, bound):
+    history = jam_history(initial, n, m, acc, v, bound)
+    for state, (start, lead) in within_work(history, len(initial), bound):
         ranks = {s: r for r, s in enumerate(particle_sites(state))}
         members.update(ranks[s] for s in range(start, lead + 1))
     return tuple(sorted(sites[r] for r in members))

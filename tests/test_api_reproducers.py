@@ -300,3 +300,16 @@ def test_impl_run_stops_at_ctrl_c() -> None:
         proc.kill()
     assert "finished" not in out
     assert proc.returncode != 0 and "KeyboardInterrupt" in err
+
+
+def test_lifetime_with_the_default_horizon_has_a_work_cap(monkeypatch: pytest.MonkeyPatch) -> None:
+    """a = 10^-9: the proven bound w (m + 1) is 10^9 steps, and the jam `0` lives that
+    long; by default the spec stops after MAX_WORK // L steps and says how to go on."""
+    monkeypatch.setattr(importlib.import_module("blank_traffic.spec.jams"), "MAX_WORK", 50)
+    a = Fraction(1, 10**9)
+    x = spec.parse("0", a)
+    refused(lambda: spec.lifetime(x, 0, 0, a), "horizon: J(t) is still alive after 50 steps")
+    refused(lambda: spec.basin_by_dynamics(x, 0, 0, a), "pass horizon=")
+    assert spec.lifetime(x, 0, 0, a, horizon=60) is None  # an explicit horizon is followed
+    assert spec.lifetime(JAM, 5, 6, HALF) == 4  # short lives are unaffected
+    assert spec.lifetime(spec.parse("0", HALF), 0, 0, HALF, v=HALF) is None  # v < 1: for ever
