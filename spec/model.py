@@ -52,10 +52,19 @@ def entries(x: object, name: str = "x") -> tuple[object, ...]:
             f"{name}: expected a sequence of velocities (hole -1), got {type(x).__name__} {x!r}"
         )
     most = MAX_MEMORY // ENTRY_BYTES
-    if isinstance(x, Sequence) or hasattr(x, "__len__"):
-        check_memory(len(x) * ENTRY_BYTES, f"{name}: a configuration of {len(x)} sites")  # type: ignore[arg-type]
-        return tuple(x)
-    out = tuple(islice(x, most + 1))
+    try:
+        size = len(x)  # type: ignore[arg-type]
+    except TypeError:
+        size = None
+    try:
+        if size is not None:
+            check_memory(size * ENTRY_BYTES, f"{name}: a configuration of {size} sites")
+            return tuple(x)
+        out = tuple(islice(x, most + 1))
+    except TypeError as err:  # e.g. a 0-d numpy array: iterable in type only
+        raise ModelError(
+            f"{name}: expected a sequence of velocities, got {x!r:.40} ({err})"
+        ) from None
     check_memory(len(out) * ENTRY_BYTES, f"{name}: a configuration of over {most} sites")
     return out
 

@@ -45,7 +45,7 @@ def test_parse_refuses_what_is_not_text(text: object) -> None:
     refused(lambda: spec.parse(text, HALF), "text must be a str")  # type: ignore[arg-type]
 
 
-BAD_CONFIGS = [None, 5, 2.5, b"01", {0, -1}, frozenset({0}), {0: 0}]
+BAD_CONFIGS = [None, 5, 2.5, b"01", {0, -1}, frozenset({0}), {0: 0}, np.array(5)]
 
 
 @pytest.mark.parametrize("x", BAD_CONFIGS, ids=repr)
