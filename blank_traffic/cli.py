@@ -51,7 +51,8 @@ TOP_EPILOG = """examples:
 Each subcommand explains itself: blank-traffic SUBCOMMAND --help.
 Exit status: 0 done, 1 a check or a run found a failure, 2 bad input, 130 interrupted."""
 
-SIMULATE_DESCRIPTION = """Print the space-time diagram of a configuration: one row per time step, as in Fig. 2.
+SIMULATE_DESCRIPTION = """\
+Print the space-time diagram of a configuration, one row a time step (Fig. 2).
 
 Notation (Section 1, Fig. 2): '.' is a hole, a particle is written by its velocity:
 '0', '1', '2' ... integers, 'a' the acceleration, other rationals as '3/4'; '-1' and '-a'
@@ -82,9 +83,9 @@ SIMULATE_EPILOG = """examples:
   blank-traffic simulate --config-file ring.txt --a 1/3 --steps 1000 --json run.json
   blank-traffic simulate --random 1000000 3000000 --a 1/3 --steps 1000 --seed 1"""
 
-EXAMPLES_DESCRIPTION = """The paper's worked examples by name: the Introduction's period-6 example, Fig. 2, the
-jam example of Section 2, Fig. 4, the linear jam growth of Section 4 and the witnesses of
-docs/ERRATA.md.  Without NAME, list them; with NAME, print the paper's own text and
+EXAMPLES_DESCRIPTION = """The paper's worked examples by name: the Introduction's period-6 example,
+Fig. 2, the jam example of Section 2, Fig. 4, the linear jam growth of Section 4 and the
+witnesses of docs/ERRATA.md.  Without NAME, list them; with NAME, print the paper's own text and
 reading beside what the spec computes, and, where they differ, the erratum."""
 
 
@@ -120,22 +121,23 @@ def spec_positive(text: str, name: str) -> Fraction:
     return positive(text.strip(), name)
 
 
-def whole(text: str) -> int:
-    """An argparse type: a whole number >= 0 in ASCII digits, or a power written 1e12."""
-    stripped = text.strip()
-    if re.fullmatch(r"[1-9]\d{0,2}[eE]\d{1,2}", stripped, re.ASCII):
-        mantissa, exponent = re.split("[eE]", stripped)
-        return int(mantissa) * 10 ** int(exponent)
-    if not text.isascii() or not _WHOLE.fullmatch(text):
-        raise argparse.ArgumentTypeError(
-            f"expected a whole number >= 0 (ASCII digits, at most 30), got {text[:30]!r}"
-        )
-    return int(stripped)
+def whole(name: str) -> Callable[[str], int]:
+    """An argparse type: a whole number >= 0 in ASCII digits (at most 30), or a power of ten
+    written like 1e12; ``name`` is the parameter the message names."""
 
+    def read(text: str) -> int:
+        stripped = text.strip()
+        if re.fullmatch(r"[1-9]\d{0,2}[eE]\d{1,2}", stripped, re.ASCII):
+            mantissa, exponent = re.split("[eE]", stripped)
+            return int(mantissa) * 10 ** int(exponent)
+        if not text.isascii() or not _WHOLE.fullmatch(text):
+            raise argparse.ArgumentTypeError(
+                f"{name} must be a whole number >= 0 (ASCII digits, at most 30), got {text[:30]!r}"
+            )
+        return int(stripped)
 
-def seed(text: str) -> int:
-    """An argparse type: a random seed, a whole number >= 0."""
-    return whole(text)
+    read.__name__ = "whole"
+    return read
 
 
 def memory_size(text: str) -> int:
@@ -217,10 +219,26 @@ def read_configuration(args: argparse.Namespace) -> str:
 
 
 def check_outputs(args: argparse.Namespace) -> None:
-    """Every path the command will write, checked before any work."""
+    """Every path the command will write, and what drawing needs, checked before any work."""
     for option, path in (("--json", args.json), ("--png", args.png), ("--svg", args.svg)):
         if path is not None:
             check_writable(path, option)
+            if option != "--json":
+                plotter(option)
+
+
+def plotter(option: str) -> Any:
+    """blank_traffic.plot, once matplotlib is known to be installed."""
+    from blank_traffic.extras import require
+
+    require("matplotlib", f"simulate {option}")
+    try:
+        import blank_traffic.plot as plot
+    except ImportError:
+        raise ModelError(
+            f"simulate {option}: this version has no blank_traffic.plot to draw with"
+        ) from None
+    return plot
 
 
 def cmd_simulate(args: argparse.Namespace) -> int:
@@ -229,8 +247,10 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         if args.config is not None or args.config_file is not None:
             raise ModelError("give either CONFIG or --random N L, not both")
         if args.jams or args.signed or args.png or args.svg:
-            raise ModelError("--random prints a summary; --jams, --signed, --png and --svg "
-                             "need a configuration (CONFIG or --config-file)")
+            raise ModelError(
+                "--random prints a summary; --jams, --signed, --png and --svg "
+                "need a configuration (CONFIG or --config-file)"
+            )
         from blank_traffic.extras import require
 
         require("numpy", "simulate --random")
@@ -478,7 +498,9 @@ class JsonStates:
         try:
             self.stack.__exit__(*exc)  # type: ignore[arg-type]
         except OSError as err:
-            raise ModelError(f"--json {self.path}: cannot write it ({err.strerror or err})") from None
+            raise ModelError(
+                f"--json {self.path}: cannot write it ({err.strerror or err})"
+            ) from None
 
 
 def progress(steps: int) -> Progress:
@@ -498,14 +520,9 @@ def _is_terminal(stream: IO[str]) -> bool:
 
 def draw(states: list[Config], args: argparse.Namespace) -> None:
     """--png / --svg: the space-time picture by blank_traffic.plot (matplotlib)."""
-    from blank_traffic.extras import require
-
     for option, path in (("--png", args.png), ("--svg", args.svg)):
-        if path is None:
-            continue
-        require("matplotlib", f"simulate {option}")
-        plot = require("blank_traffic.plot", f"simulate {option}")
-        plot.space_time(states, args.a, args.v, path)
+        if path is not None:
+            plotter(option).space_time(states, args.a, args.v, path)
 
 
 # --- examples ------------------------------------------------------------------------------
@@ -557,7 +574,7 @@ class _Parser(argparse.ArgumentParser):
 def add_limits(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--max-work",
-        type=whole,
+        type=whole("--max-work"),
         default=MAX_WORK,
         metavar="N",
         help=f"refuse runs of more than N site-steps (sites x steps; particles x steps with "
@@ -589,44 +606,62 @@ def register_simulate(parser: argparse.ArgumentParser) -> None:
         help="read the configuration from PATH ('-' for stdin), of any size",
     )
     parser.add_argument(
-        "--a", type=rational("a"), required=True, metavar="A",
+        "--a",
+        type=rational("a"),
+        required=True,
+        metavar="A",
         help="the acceleration a > 0, exact: 1/2, 1/3, 2 or 0.25",
     )
     parser.add_argument(
-        "--v", type=rational("v"), default=Fraction(1), metavar="V",
+        "--v",
+        type=rational("v"),
+        default=Fraction(1),
+        metavar="V",
         help="the maximal velocity v > 0 (default 1, the case of Theorems 2.1 to 4.2)",
     )
     parser.add_argument(
-        "--steps", type=whole, default=10, metavar="N",
+        "--steps",
+        type=whole("steps"),
+        default=10,
+        metavar="N",
         help="the number of steps of T; the diagram has N + 1 rows (default 10)",
     )
     parser.add_argument(
-        "--boundary", choices=["ring", "line"], default=None,
+        "--boundary",
+        choices=["ring", "line"],
+        default=None,
         help="'ring': the configuration is one spatial period (default); 'line': the window "
         "of Z from site 0, every other site a hole",
     )
     parser.add_argument(
-        "--jams", action="store_true",
+        "--jams",
+        action="store_true",
         help="mark jams (parentheses) and basins (brackets) in every row; print each jam's "
         "life-time and basin (Theorem 2.1 printed and corrected) under the diagram",
     )
     parser.add_argument(
-        "--basin", choices=list(diagram.CONDITIONS), default="corrected",
+        "--basin",
+        choices=list(diagram.CONDITIONS),
+        default="corrected",
         help="with --jams: the brackets drawn are the basin by Theorem 2.1 'corrected' "
         "(default, docs/ERRATA.md E7) or as 'printed' (as in Fig. 4)",
     )
     parser.add_argument(
-        "--signed", action="store_true",
+        "--signed",
+        action="store_true",
         help="velocities of both signs ('-1', '-a'): the dynamics (e:dyn-adm1)-(e:adm-cor2) "
         "of Section 1 on the line",
     )
     parser.add_argument(
-        "--reading", choices=["figure", "literal"], default="figure",
+        "--reading",
+        choices=["figure", "literal"],
+        default="figure",
         help="with --signed: 'figure' reproduces Fig. 2 (default); 'literal' applies the "
         "rules as printed (docs/ERRATA.md E1-E4)",
     )
     parser.add_argument(
-        "--json", metavar="FILE",
+        "--json",
+        metavar="FILE",
         help="write every state (exact fractions 'p/q', a hole '-1') and, with --jams, the "
         "jams, basins and life-times to FILE, with the version and command line",
     )
@@ -637,12 +672,18 @@ def register_simulate(parser: argparse.ArgumentParser) -> None:
         "--svg", metavar="FILE", help="draw the space-time diagram to FILE (needs matplotlib)"
     )
     parser.add_argument(
-        "--random", nargs=2, type=whole, metavar=("N", "L"),
+        "--random",
+        nargs=2,
+        type=whole("--random N L"),
+        metavar=("N", "L"),
         help="N particles at random distinct sites of L, random admissible velocities, run "
         "on the fast engine; print a summary (mean velocity, flux, jams)",
     )
     parser.add_argument(
-        "--seed", type=seed, default=0, metavar="S",
+        "--seed",
+        type=whole("--seed"),
+        default=0,
+        metavar="S",
         help="random seed of --random, a whole number >= 0 (default 0)",
     )
     add_limits(parser)
@@ -687,7 +728,10 @@ def build_parser() -> argparse.ArgumentParser:
         help="print the version and the paper it implements",
     )
     sub = parser.add_subparsers(
-        dest="command", required=True, metavar="SUBCOMMAND", title="subcommands",
+        dest="command",
+        required=True,
+        metavar="SUBCOMMAND",
+        title="subcommands",
         parser_class=_Parser,
     )
     for name, register in EXTENSIONS:
@@ -727,4 +771,3 @@ def _quiet_stdout() -> None:
         os.dup2(devnull, sys.stdout.fileno())
     except (OSError, ValueError, AttributeError):
         pass
-

@@ -12,9 +12,9 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
-from typing import Any
 from fractions import Fraction
 from inspect import signature
+from typing import Any
 
 from blank_traffic import spec
 from blank_traffic.spec import HOLE, Config, ModelError, Particles
@@ -91,7 +91,7 @@ def basin(x: Config, n: int, m: int, a: Fraction, cond: str) -> int | None:
     if cond not in CONDITIONS:
         raise ModelError(f"--basin must be 'printed' or 'corrected', got {cond!r}")
     if "cond" in signature(spec.basin_by_theorem).parameters:
-        return spec.basin_by_theorem(x, n, m, a, cond=cond)  # type: ignore[call-arg]
+        return spec.basin_by_theorem(x, n, m, a, cond=cond)  # type: ignore[call-arg,unused-ignore]
     if cond == "printed":
         return spec.basin_by_theorem(x, n, m, a)
     from blank_traffic.proofs.lifetimes import basin_corrected  # until spec has cond
@@ -152,7 +152,9 @@ def footer(reports: Sequence[JamReport], a: Fraction, v: Fraction, boundary: str
     for r in reports:
         head = f"  J = x[{r.n}, {r.m}]"
         if boundary != "line":
-            lines.append(f"{head}  (life-times and basins are defined on the line: --boundary line)")
+            lines.append(
+                f"{head}  (life-times and basins are defined on the line; --boundary line)"
+            )
             continue
         life = "longer than any horizon (v < 1)" if r.lifetime is None else str(r.lifetime)
         lines.append(f"{head}  life-time {life}")
@@ -206,7 +208,9 @@ def marks(
     return opening, closing
 
 
-def join(row: Sequence[str], compact: bool, opening: dict[int, str], closing: dict[int, str]) -> str:
+def join(
+    row: Sequence[str], compact: bool, opening: dict[int, str], closing: dict[int, str]
+) -> str:
     """One row: marks attached to their sites, compact (``01..1.``) or space-separated."""
     cells = [opening.get(i, "") + t + closing.get(i, "") for i, t in enumerate(row)]
     return ("" if compact and all(len(t) == 1 for t in row) else " ").join(cells)

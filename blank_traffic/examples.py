@@ -199,8 +199,7 @@ EXAMPLES: tuple[Example, ...] = (
         "e6-a1",
         "E6",
         "E6: Theorem 2.1 at a = 1: (eq:life-cond) asks x_{k-2} < -1",
-        "Theorem 2.1. Let v=1, a<=1 and let J(0):=x[n,m] with n<=m be a jam. ... tau(J) = "
-        "W(BA(J))",
+        "Theorem 2.1. Let v=1, a<=1 and let J(0):=x[n,m] with n<=m be a jam. ... tau(J) = W(BA(J))",
         "0.0",
         "1",
         "theorem",
@@ -415,14 +414,20 @@ def compute_fig4(e: Example) -> Result:
             spec_rows.append(fig4_cells(state, first, size, e.a, k, jm))
             corrected.append(f"t = {t}: BA = x[{kc}, {jm}], W = {wc}")
         else:
-            spec_rows.append(diagram.join(diagram.tokens(state[first : first + size],
-                                                          Fraction(e.a), size), True, {}, {}))
+            spec_rows.append(
+                diagram.join(
+                    diagram.tokens(state[first : first + size], Fraction(e.a), size), True, {}, {}
+                )
+            )
     life = spec.lifetime(x, n, m, e.a, e.v)
     result = Result(e.paper_rows, tuple(spec_rows))
     result.facts.append(("life-time (rows with the jam)", str(len(e.paper_rows) - 1), str(life)))
     result.facts.append(
-        ("W of the bracket at t = 0", str(spec.weight(x, e.offsets[0] + e.paper_rows[0].index("["),
-                                                       m, e.a)), str(life))
+        (
+            "W of the bracket at t = 0",
+            str(spec.weight(x, e.offsets[0] + e.paper_rows[0].index("["), m, e.a)),
+            str(life),
+        )
     )
     result.facts.append(("corrected Theorem 2.1 (E7)", "", "; ".join(corrected)))
     return result
@@ -440,11 +445,17 @@ def compute_theorem(e: Example) -> Result:
     result.facts += [
         ("jams (e:jam-def1)-(e:jam-def2)", "", str(list(spec.jams(x)))),
         ("BA(J) by the algorithm of Theorem 2.1 as printed", "", k_text(k, m)),
-        ("life-time tau(J): the paper W(BA(J)), the spec by the dynamics", str(w_printed),
-         str(life)),
+        (
+            "life-time tau(J): the paper W(BA(J)), the spec by the dynamics",
+            str(w_printed),
+            str(life),
+        ),
         ("BA(J) by the corrected theorem (E7)", "", f"{k_text(kc, m)}, W = {w_corrected}"),
-        ("particles that ever join J(t)", "",
-         f"initial sites {list(spec.basin_by_dynamics(x, n, m, e.a, e.v))}"),
+        (
+            "particles that ever join J(t)",
+            "",
+            f"initial sites {list(spec.basin_by_dynamics(x, n, m, e.a, e.v))}",
+        ),
     ]
     result.facts += EXTRA_FACTS.get(e.name, lambda e, x: [])(e, x)
     return result
@@ -457,8 +468,11 @@ def footnote_facts(e: Example, x: Config) -> list[tuple[str, str, str]]:
     life = str(spec.lifetime(x, *e.jam, e.a, e.v))
     return [
         ("(e:life-def) as printed, sup{t > 0 : |J(t)| > 0}", str(len(history) - 1), life),
-        ("the footnote: J has ceased to exist at t = 1", "yes",
-         "yes" if len(history) <= 1 else f"no: J(1) = x{list(history[1][1])}"),
+        (
+            "the footnote: J has ceased to exist at t = 1",
+            "yes",
+            "yes" if len(history) <= 1 else f"no: J(1) = x{list(history[1][1])}",
+        ),
     ]
 
 
@@ -466,8 +480,13 @@ def faster_facts(e: Example, x: Config) -> list[tuple[str, str, str]]:
     """After Fig. 4: the left boundary of the BA moves left of the right panel's k = 2."""
     assert e.jam is not None
     k, _ = theorem_weight(x, *e.jam, e.a, "printed")
-    return [("the BA's left boundary is left of the right panel's (site 2)", "yes",
-             "yes" if k is None or k < 2 else "no")]
+    return [
+        (
+            "the BA's left boundary is left of the right panel's (site 2)",
+            "yes",
+            "yes" if k is None or k < 2 else "no",
+        )
+    ]
 
 
 EXTRA_FACTS: dict[str, Callable[[Example, Config], list[tuple[str, str, str]]]] = {
@@ -485,13 +504,23 @@ def compute_growth(e: Example) -> Result:
     joined = spec.basin_by_dynamics(x, n, m, e.a, e.v)
     result = Result()
     result.facts += [
-        ("BA(J) by Theorem 2.1 holds every particle of the window behind the origin "
-         "(so on Z it is infinite)", "yes", "yes" if k is None or k <= 0 else "no"),
+        (
+            "BA(J) by Theorem 2.1 holds every particle of the window behind the origin "
+            "(so on Z it is infinite)",
+            "yes",
+            "yes" if k is None or k <= 0 else "no",
+        ),
         ("BA(J) by Theorem 2.1 on the window", "", k_text(k, m)),
-        (f"|J(t)|, t = 0..{e.steps}", str([1 + (t + 1) // 2 for t in range(e.steps + 1)]),
-         str(sizes[: e.steps + 1])),
-        ("particles behind the origin that join", "all", "all" if joined == tuple(
-            range(0, m + 1, 2)) else str(list(joined))),
+        (
+            f"|J(t)|, t = 0..{e.steps}",
+            str([1 + (t + 1) // 2 for t in range(e.steps + 1)]),
+            str(sizes[: e.steps + 1]),
+        ),
+        (
+            "particles behind the origin that join",
+            "all",
+            "all" if joined == tuple(range(0, m + 1, 2)) else str(list(joined)),
+        ),
     ]
     return result
 
@@ -507,9 +536,16 @@ def compute_collision(e: Example) -> Result:
     figure = spec.signed_step(state, e.a, e.v, "figure")
     result = Result()
     result.facts += [
-        ("admissible at t = 0 (e:adm)", "yes", "yes" if spec.signed_admissible(state, e.v) else "no"),
-        ("admissible after one step as printed", "yes",
-         "yes" if spec.signed_admissible(literal, e.v) else f"no: {pairs(literal)}"),
+        (
+            "admissible at t = 0 (e:adm)",
+            "yes",
+            "yes" if spec.signed_admissible(state, e.v) else "no",
+        ),
+        (
+            "admissible after one step as printed",
+            "yes",
+            "yes" if spec.signed_admissible(literal, e.v) else f"no: {pairs(literal)}",
+        ),
         ("one step under the reading 'figure'", "", pairs(figure)),
     ]
     return result
@@ -526,8 +562,11 @@ def compute_single_site(e: Example) -> Result:
     result = Result()
     result.facts += [
         ("k = m solves (eq:life-time-h), (eq:life-cond)", "yes", "yes" if holds else "no"),
-        ("life-time with BA = x[m, m]", str(spec.weight(x, m, m, e.a)),
-         str(spec.lifetime(x, n, m, e.a, e.v))),
+        (
+            "life-time with BA = x[m, m]",
+            str(spec.weight(x, m, m, e.a)),
+            str(spec.lifetime(x, n, m, e.a, e.v)),
+        ),
         ("BA with k <= n (as implemented)", "", f"{k_text(k, m)}, W = {w_printed}"),
     ]
     return result
@@ -539,7 +578,11 @@ def compute_fd(e: Example) -> Result:
     literal = sorted({*values, Fraction(0)})  # the indicator's value 0 * v outside the branch
     result = Result()
     result.facts.append(
-        (f"FD(rho = {rho}), a = {e.a}", str([str(q) for q in literal]), str([str(q) for q in values]))
+        (
+            f"FD(rho = {rho}), a = {e.a}",
+            str([str(q) for q in literal]),
+            str([str(q) for q in values]),
+        )
     )
     return result
 
@@ -579,8 +622,11 @@ def compute_num_part(e: Example) -> Result:
     w = spec.w(0, e.a)
     result = Result()
     result.facts.append(
-        ("N_p(x[0, 0]) = ceil(W/w)", str(ceil(Fraction(spec.weight(x, 0, 0, e.a), w))),
-         str(spec.n_particles(x, 0, 0)))
+        (
+            "N_p(x[0, 0]) = ceil(W/w)",
+            str(ceil(Fraction(spec.weight(x, 0, 0, e.a), w))),
+            str(spec.n_particles(x, 0, 0)),
+        )
     )
     return result
 

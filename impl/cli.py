@@ -90,7 +90,9 @@ def chunk_size(state: Chain, steps: int) -> int:
     return max(1, min(steps, CHUNK_WORK // max(1, state.n_particles)))
 
 
-def run_chunks(state: Chain, steps: int, stream: TextIO | None = None) -> RunStats:
+def run_chunks(
+    state: Chain, steps: int, stream: TextIO | None = None, delay: float = 1.0
+) -> RunStats:
     """``state.run(steps, record=True)`` in chunks: the jams after each step are aggregated
     into RunStats chunk by chunk and the chunk's records dropped; a progress bar
     (blank_traffic.progress) is drawn on ``stream`` (default stderr) when it is a terminal."""
@@ -99,7 +101,7 @@ def run_chunks(state: Chain, steps: int, stream: TextIO | None = None) -> RunSta
     stats = RunStats()
     state._check_run(steps)  # positions after the whole run fit in int64: refuse now, not late
     part = chunk_size(state, steps)
-    with Progress(steps, "simulate --random", stream) as bar:
+    with Progress(steps, "simulate --random", stream, delay) as bar:
         done = 0
         while done < steps:
             size = min(part, steps - done)
@@ -203,5 +205,6 @@ def simulate_random(args: argparse.Namespace, stream: TextIO | None = None) -> i
     for line in summary(state, stats, length):
         print(line)
     if args.json:
-        write_json(args.json, {"provenance": provenance(), **summary_json(state, stats, length, args.seed)})
+        report = summary_json(state, stats, length, args.seed)
+        write_json(args.json, {"provenance": provenance(), **report})
     return 0

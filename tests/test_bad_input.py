@@ -124,7 +124,7 @@ def test_cli_uses_one_separator_for_the_whole_diagram(capsys: pytest.CaptureFixt
         (["simulate", "0..", "--a", "1/2", "--v", "-1"], "v must be positive"),
         (["simulate", "0q.", "--a", "1/2"], "cannot read token 'q'"),
         (["simulate", "0..", "--a", "1/2", "--steps", "-3"], "steps must be a whole number"),
-        (["simulate", "0..", "--a", "1/2", "--steps", "x"], "invalid int value"),
+        (["simulate", "0..", "--a", "1/2", "--steps", "x"], "steps must be a whole number"),
     ],
 )
 def test_cli_errors_are_one_line_with_exit_status_2(args: list[str], message: str) -> None:

@@ -6,7 +6,7 @@ import io
 from fractions import Fraction
 
 import pytest
-from blank_traffic.impl.cli import random_state, run_with_progress
+from blank_traffic.impl.cli import chunk_size, random_state, run_chunks
 
 from blank_traffic import spec
 from blank_traffic.cli import main
@@ -65,16 +65,26 @@ class Terminal(io.StringIO):
         return True
 
 
-def test_progress_bar_only_on_a_terminal_and_only_for_long_runs() -> None:
+def test_runs_go_in_chunks_that_add_up_to_one_recorded_run() -> None:
+    """The jams after each step, aggregated chunk by chunk, equal one recorded run; no
+    per-step record is left behind (so 10^12 steps need no memory for records)."""
     a, v = Fraction(1, 3), Fraction(1)
-    for stream, steps, shown in (
-        (Terminal(), 1000, True),
-        (io.StringIO(), 1000, False),
-        (Terminal(), 10, False),
-    ):
+    state = random_state(10_000, 30_000, a, v, "ring", seed=1)
+    whole = state.copy().run(1000, record=True)
+    stats = run_chunks(state, 1000, io.StringIO())
+    assert chunk_size(state, 1000) == 200 and stats.chunks == [200] * 5
+    assert state.time == 1000 and state.to_config() == whole.to_config()
+    jams = whole.jams_per_step
+    assert stats.steps == 1000 and stats.jams_total == int(jams.sum())
+    assert (stats.jams_min, stats.jams_max) == (int(jams.min()), int(jams.max()))
+    assert len(state.jams_per_step) == 0
+
+
+def test_progress_bar_only_on_a_terminal() -> None:
+    a, v = Fraction(1, 3), Fraction(1)
+    for stream, shown in ((Terminal(), True), (io.StringIO(), False)):
         state = random_state(10_000, 30_000, a, v, "ring", seed=1)
-        run_with_progress(state, steps, stream)
-        assert state.time == steps and len(state.jams_per_step) == steps
+        run_chunks(state, 1000, stream, delay=0.0)
         text = stream.getvalue()
-        assert ("100% step 1000/1000" in text) is shown
-        assert (text.count("\r") == 100) is shown and (text == "") is not shown
+        assert ("100% 1000/1000" in text) is shown
+        assert (text == "") is not shown
