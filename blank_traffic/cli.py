@@ -20,7 +20,7 @@ from blank_traffic import __version__, diagram
 from blank_traffic.output import PAPER, atomic_path, check_writable, provenance, set_command
 from blank_traffic.progress import Progress
 from blank_traffic.proofs.cli import register as register_prove
-from blank_traffic.spec import Config, ModelError, NotAdmissible, Particles, parse, parse_signed
+from blank_traffic.spec import Config, ModelError, NotAdmissible, Particles, parse_signed
 from blank_traffic.spec import jams as spec_jams
 from blank_traffic.spec.notation import _tokens as notation_tokens
 
@@ -261,7 +261,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if args.signed:
         return simulate_signed(text, args)
     boundary = args.boundary or "ring"
-    x = parse(text, args.a)
+    x = diagram.parse(text, args.a)
     sites = max(1, len(x))
     plots = args.png is not None or args.svg is not None
     check_budget(

@@ -13,6 +13,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
+from functools import lru_cache
 from inspect import signature
 from typing import Any
 
@@ -24,7 +25,7 @@ from blank_traffic.spec.model import accelerate_unchecked, check_admissible, shi
 ENGINE_FROM = 20_000
 #: Rows of a run are collected (to choose one separator and width for all of them) while
 #: the diagram has at most this many cells; a longer run prints its rows as they come.
-BUFFER_CELLS = 200_000
+BUFFER_CELLS = 10_000
 #: The two readings of Theorem 2.1 (docs/ERRATA.md, E7): as printed, and corrected.
 CONDITIONS = ("printed", "corrected")
 
@@ -40,15 +41,16 @@ def states(
     """x, Tx, ..., T^steps x (e:maps), one at a time: the states of ``spec.orbit`` without
     keeping them.  Large inputs step on the engine (``blank_traffic.impl``, tested equal to
     the spec) when numpy is installed."""
-    state = check_admissible(x, v, boundary)
-    yield state
-    if steps and len(state) >= engine_from and _has_numpy():
+    if len(x) >= engine_from and _has_numpy():
         from blank_traffic import impl
 
-        chain = impl.state(state, a, v, boundary)
+        chain = impl.state(x, a, v, boundary)  # checks (e:adm-pos) with the spec's messages
+        yield tuple(x)
         for _ in range(steps):
             yield chain.run(1).to_config()
         return
+    state = check_admissible(x, v, boundary)
+    yield state
     for _ in range(steps):
         state = accelerate_unchecked(shift(state, boundary), a, v, boundary)
         yield state
@@ -176,9 +178,34 @@ def footer(reports: Sequence[JamReport], a: Fraction, v: Fraction, boundary: str
 
 
 def tokens(x: Sequence[Fraction], a: Fraction, width: int) -> list[str]:
-    """The paper's notation, one token a site, padded with holes to ``width`` sites."""
+    """The paper's notation (``spec.render``), one token a site, padded with holes to
+    ``width`` sites."""
     padded = tuple(x) + (HOLE,) * (width - len(x))
-    return spec.render(padded, a, " ").split(" ") if padded else []
+    return [token(value, a) for value in padded]
+
+
+@lru_cache(maxsize=4096)
+def token(value: Fraction, a: Fraction) -> str:
+    """One site in the paper's notation (``spec.render``), each value rendered once."""
+    return spec.render((value,), a)
+
+
+def parse(text: str, a: Fraction) -> Config:
+    """``spec.parse(text, a)``, reading each distinct token once (the spec reads a site by
+    its token alone); on any error the spec's own message, which names the site."""
+    from blank_traffic.spec.notation import _tokens
+
+    values: dict[str, Fraction] = {}
+    out = []
+    try:
+        for token in _tokens(text):
+            value = values.get(token)
+            if value is None:
+                value = values[token] = spec.parse(token + " .", a)[0]  # spaced: one token
+            out.append(value)
+    except ModelError:
+        return spec.parse(text, a)
+    return tuple(out)
 
 
 def signed_tokens(particles: Particles, a: Fraction, start: int, stop: int) -> list[str]:
