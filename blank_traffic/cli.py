@@ -20,7 +20,15 @@ from blank_traffic import __version__, diagram
 from blank_traffic.output import PAPER, atomic_path, check_writable, provenance, set_command
 from blank_traffic.progress import Progress
 from blank_traffic.proofs.cli import register as register_prove
-from blank_traffic.spec import Config, ModelError, NotAdmissible, Particles, parse_signed
+from blank_traffic.spec import (
+    Config,
+    ModelError,
+    NotAdmissible,
+    Particles,
+    parse_signed,
+    signed_admissible,
+    signed_step,
+)
 from blank_traffic.spec import jams as spec_jams
 from blank_traffic.spec.notation import _tokens as notation_tokens
 
@@ -333,6 +341,8 @@ def simulate_signed(text: str, args: argparse.Namespace) -> int:
         raise ModelError("--jams, --png and --svg need nonnegative velocities; drop --signed")
     a, v, steps = args.a, args.v, args.steps
     particles = parse_signed(text, a)
+    if not signed_admissible(particles, v):
+        signed_step(particles, a, v, args.reading)  # bad input: NotAdmissible names the site
     size = len(notation_tokens(text))
     check_budget(
         max(1, size) * (steps + 1),
@@ -758,10 +768,23 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     except KeyboardInterrupt:
         print("blank-traffic: interrupted", file=sys.stderr)
+        if argv is None:
+            _exit_now(130)
         return 130
     except BrokenPipeError:
         _quiet_stdout()
         return 0
+
+
+def _exit_now(status: int) -> None:
+    """End the program at once: tearing down numba and numpy can take over a second, and
+    Ctrl-C must end a command within one.  Files were closed (or removed) on the way out."""
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):
+            pass
+    os._exit(status)
 
 
 def _quiet_stdout() -> None:
