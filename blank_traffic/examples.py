@@ -690,7 +690,7 @@ def show(example: Example) -> list[str]:
     if result.facts:
         lines.append("")
         for what, paper, computed in result.facts:
-            lines.append(f"  {what}:")
+            lines += wrap(f"{what}:", "  ")
             if paper:
                 lines.append(f"    paper: {paper}")
             differs = "" if not paper or paper == computed else "   <- differs"
