@@ -53,7 +53,11 @@ def test_printed_rows_are_the_figures() -> None:
 
 def test_fig4_right_differs_only_in_the_row_of_e7_3() -> None:
     result = compute(BY_NAME["fig4-right"])
-    differ = [t for t, (p, s) in enumerate(zip(result.paper_rows, result.spec_rows)) if p != s]
+    differ = [
+        t
+        for t, (p, s) in enumerate(zip(result.paper_rows, result.spec_rows, strict=True))
+        if p != s
+    ]
     assert differ == [1]
     assert result.spec_rows[1] == "[.a...0a]"  # the algorithm's k = 0, not the figure's 3
     assert compute(BY_NAME["fig4-left"]).agrees
