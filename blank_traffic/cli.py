@@ -11,6 +11,7 @@ import json
 import os
 import re
 import sys
+import textwrap
 from collections.abc import Callable, Sequence
 from contextlib import ExitStack
 from fractions import Fraction
@@ -34,6 +35,8 @@ from blank_traffic.spec.notation import _tokens as notation_tokens
 
 #: Work limit (sites x steps of a diagram, particles x steps with --random); --max-work lifts it.
 MAX_WORK = 10**10
+#: Seconds a run goes before its progress bar is drawn (blank_traffic.progress).
+PROGRESS_DELAY = 1.0
 #: Bytes a site of a parsed configuration takes, for the memory estimate of a diagram.
 BYTES_PER_SITE = 200
 
@@ -76,8 +79,8 @@ text of Section 2, and its basin of attraction (Theorem 2.1) in square brackets,
 Fig. 4; under the diagram it prints each jam's life-time (by the dynamics) and its basin
 by Theorem 2.1 as printed and as corrected (docs/ERRATA.md, E5-E7).
 
---signed runs the dynamics with velocities of both signs (Section 1, (e:dyn-adm1)-
-(e:adm-cor2)) on the line under one of two readings: 'figure' reproduces Fig. 2, 'literal'
+--signed runs the dynamics with velocities of both signs on the line (Section 1, the rules
+(e:dyn-adm1)-(e:adm-cor2)) under one of two readings: 'figure' reproduces Fig. 2, 'literal'
 applies the rules as printed (docs/ERRATA.md, E1-E4).
 
 A long run prints its rows as they come; with rows going to a file or a pipe, a progress
@@ -516,7 +519,7 @@ class JsonStates:
 def progress(steps: int) -> Progress:
     """A bar on stderr for a long run whose rows go to a file or a pipe (on a terminal the
     rows themselves show the progress)."""
-    bar = Progress(steps, "simulate")
+    bar = Progress(steps, "simulate", delay=PROGRESS_DELAY)
     bar.enabled = bar.enabled and not _is_terminal(sys.stdout)
     return bar
 
@@ -565,6 +568,10 @@ class HelpFormatter(argparse.RawDescriptionHelpFormatter):
     def __init__(self, prog: str) -> None:
         super().__init__(prog, width=100, max_help_position=32)
 
+    def _split_lines(self, text: str, width: int) -> list[str]:
+        # never inside a label such as (e:dyn-adm1) or a quoted configuration
+        return textwrap.wrap(" ".join(text.split()), width, break_on_hyphens=False)
+
 
 class _Parser(argparse.ArgumentParser):
     def __init__(self, *args: Any, **kwargs: Any) -> None:
@@ -587,8 +594,8 @@ def add_limits(parser: argparse.ArgumentParser) -> None:
         type=whole("--max-work"),
         default=MAX_WORK,
         metavar="N",
-        help=f"refuse runs of more than N site-steps (sites x steps; particles x steps with "
-        f"--random) before they start (default {MAX_WORK:.0e})",
+        help="refuse runs of more than N site-steps (sites x steps; particles x steps with "
+        "--random) before they start (default 10^10)",
     )
     parser.add_argument(
         "--max-memory",
@@ -608,7 +615,7 @@ def register_simulate(parser: argparse.ArgumentParser) -> None:
         "config",
         nargs="?",
         metavar="CONFIG",
-        help="the configuration at t = 0 in the paper's notation, e.g. 01..1. or '0 1 . a .'",
+        help="the configuration at t = 0 in the paper's notation, e.g. 01..1.",
     )
     parser.add_argument(
         "--config-file",
@@ -653,8 +660,8 @@ def register_simulate(parser: argparse.ArgumentParser) -> None:
         "--basin",
         choices=list(diagram.CONDITIONS),
         default="corrected",
-        help="with --jams: the brackets drawn are the basin by Theorem 2.1 'corrected' "
-        "(default, docs/ERRATA.md E7) or as 'printed' (as in Fig. 4)",
+        help="with --jams, the brackets show the basin by Theorem 2.1 'corrected' (default, "
+        "docs/ERRATA.md E7) or as 'printed' (the brackets of Fig. 4)",
     )
     parser.add_argument(
         "--signed",

@@ -277,3 +277,22 @@ def test_fast_parse_equals_the_spec() -> None:
             except spec.ModelError as err:
                 got = str(err)
             assert got == expected, text
+
+
+class Terminal(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+@pytest.mark.parametrize(("rows_to", "shown"), [(io.StringIO, True), (Terminal, False)])
+def test_progress_bar_on_stderr_when_rows_go_to_a_file(
+    rows_to: type, shown: bool, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    err, out = Terminal(), rows_to()
+    monkeypatch.setattr("sys.stderr", err)
+    monkeypatch.setattr("sys.stdout", out)
+    monkeypatch.setattr("blank_traffic.cli.PROGRESS_DELAY", 0.0)
+    assert main(["simulate", "01..1.", "--a", "1/2", "--steps", "200"]) == 0
+    assert len(out.getvalue().splitlines()) == 201
+    assert ("simulate [" in err.getvalue() and "100% 200/200" in err.getvalue()) is shown
+    assert (err.getvalue() == "") is not shown
