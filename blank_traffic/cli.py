@@ -220,13 +220,22 @@ def read_configuration(args: argparse.Namespace) -> str:
                     f"--config-file {args.config_file}: not UTF-8 text; write the configuration "
                     "in the paper's notation"
                 ) from None
-        return " ".join(text.split()) if any(c.isspace() for c in text.strip()) else text.strip()
+        return joined_lines(text)
     if args.config is None or not args.config.strip():
         raise ModelError(
             "simulate needs a non-empty CONFIG (or --config-file PATH, or --random N L), "
             "e.g. blank-traffic simulate 01..1. --a 1/2"
         )
     return args.config
+
+
+def joined_lines(text: str) -> str:
+    """A configuration written over several lines: compact lines end to end, lines with
+    spaces between their sites joined by spaces."""
+    lines = [line.strip() for line in text.splitlines() if line.strip()]
+    if any(any(c.isspace() for c in line) for line in lines):
+        return " ".join(text.split())
+    return "".join(lines)
 
 
 def check_outputs(args: argparse.Namespace) -> None:
@@ -620,7 +629,8 @@ def register_simulate(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--config-file",
         metavar="PATH",
-        help="read the configuration from PATH ('-' for stdin), of any size",
+        help="read the configuration from PATH ('-' for stdin), of any size; compact lines "
+        "are joined end to end",
     )
     parser.add_argument(
         "--a",

@@ -296,3 +296,14 @@ def test_progress_bar_on_stderr_when_rows_go_to_a_file(
     assert len(out.getvalue().splitlines()) == 201
     assert ("simulate [" in err.getvalue() and "100% 200/200" in err.getvalue()) is shown
     assert (err.getvalue() == "") is not shown
+
+
+def test_a_compact_configuration_over_several_lines(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "x.txt"
+    path.write_text("01..\n1.\n\n")
+    status, out, _ = run(
+        ["simulate", "--config-file", str(path), "--a", "1/2", "--steps", "1"], capsys
+    )
+    assert status == 0 and out.splitlines() == ["01..1.", "a.1..0"]

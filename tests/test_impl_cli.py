@@ -88,3 +88,22 @@ def test_progress_bar_only_on_a_terminal() -> None:
         text = stream.getvalue()
         assert ("100% 1000/1000" in text) is shown
         assert (text == "") is not shown
+
+
+def test_random_json_summary_is_exact_with_provenance(
+    tmp_path: object, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import json
+    from pathlib import Path
+
+    path = Path(str(tmp_path)) / "summary.json"
+    a, v, steps = Fraction(1, 2), Fraction(2), 30
+    argv = ["simulate", "--random", "20", "60", "--seed", "3", "--a", "1/2", "--v", "2"]
+    assert main([*argv, "--steps", str(steps), "--json", str(path)]) == 0
+    data = json.loads(path.read_text())
+    x = random_state(20, 60, a, v, "ring", seed=3).to_config()
+    total = sum(spec.travel(x, a, v, steps, "ring"))
+    assert data["mean_velocity"] == str(Fraction(total, 20 * steps))
+    assert data["total_distance"] == total and data["seed"] == 3
+    assert data["provenance"]["command"].startswith("blank-traffic simulate --random 20 60")
+    capsys.readouterr()
