@@ -49,6 +49,7 @@ class Result:
     paper_rows: tuple[str, ...] = ()
     spec_rows: tuple[str, ...] = ()
     facts: list[tuple[str, str, str]] = field(default_factory=list)  # (what, paper, spec)
+    spec_heading: str = "the spec"
 
     @property
     def agrees(self) -> bool:
@@ -420,7 +421,9 @@ def compute_fig4(e: Example) -> Result:
                 )
             )
     life = spec.lifetime(x, n, m, e.a, e.v)
-    result = Result(e.paper_rows, tuple(spec_rows))
+    result = Result(
+        e.paper_rows, tuple(spec_rows), spec_heading="the spec (Theorem 2.1 as printed)"
+    )
     result.facts.append(("life-time (rows with the jam)", str(len(e.paper_rows) - 1), str(life)))
     result.facts.append(
         (
@@ -682,7 +685,7 @@ def show(example: Example) -> list[str]:
     lines += ["", f"input: {e.text}    ({setting}{', steps ' + str(e.steps) if e.steps else ''})"]
     if result.paper_rows or result.spec_rows:
         width = max([len("the paper"), *(len(r) for r in result.paper_rows)])
-        lines += ["", f"  {'the paper'.ljust(width)}   the spec"]
+        lines += ["", f"  {'the paper'.ljust(width)}   {result.spec_heading}"]
         for t in range(max(len(result.paper_rows), len(result.spec_rows))):
             p = result.paper_rows[t] if t < len(result.paper_rows) else ""
             s = result.spec_rows[t] if t < len(result.spec_rows) else ""
