@@ -31,6 +31,7 @@ from blank_traffic.spec import (
     signed_step,
 )
 from blank_traffic.spec import jams as spec_jams
+from blank_traffic.spec import w as spec_w
 from blank_traffic.spec.notation import _tokens as notation_tokens
 
 #: Work limit (sites x steps of a diagram, particles x steps with --random); --max-work lifts it.
@@ -290,7 +291,19 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         args,
         f"a diagram of {sites} sites and {args.steps} steps",
     )
+    if args.jams:
+        check_budget(jams_work(x, args.a, boundary, args.steps), 0, args, "--jams on this input")
     return run_diagram(x, boundary, args)
+
+
+def jams_work(x: Config, a: Fraction, boundary: str, steps: int) -> int:
+    """Site-steps of --jams: each jam's life-time and joining particles run T up to w (m + 1)
+    steps on the whole window (spec.lifetime, spec.basin_by_dynamics), and each row's basins
+    look back over the row for every jam."""
+    found = spec_jams(x, boundary)
+    w = spec_w(0, a)  # ceil(1/a), (e:weight)
+    first = sum(2 * w * (m + 1) for _, m in found) if boundary == "line" else 0
+    return (first + (steps + 1) * max(1, len(found))) * max(1, len(x))
 
 
 def run_diagram(x: Config, boundary: str, args: argparse.Namespace) -> int:

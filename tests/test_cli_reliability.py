@@ -145,3 +145,18 @@ def test_a_closed_pipe_is_quiet() -> None:
 def test_help_and_version_are_status_0(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["--version"]) == 0 and main(["simulate", "--help"]) == 0
     assert os.linesep in capsys.readouterr().out
+
+
+def test_jams_on_a_large_input_are_refused_with_an_estimate(
+    tmp_path: object, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from pathlib import Path
+
+    path = Path(str(tmp_path)) / "big.txt"
+    path.write_text("0." * 20_000)
+    argv = ["simulate", "--config-file", str(path), "--a", "1/2", "--boundary", "line", "--jams"]
+    start = time.monotonic()
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "--jams on this input is" in err and "--max-work" in err
+    assert time.monotonic() - start < 5.0
