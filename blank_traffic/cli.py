@@ -376,7 +376,6 @@ def simulate_signed(text: str, args: argparse.Namespace) -> int:
         f"a signed diagram of {size} sites and {steps} steps",
     )
     run = diagram.signed_states(particles, a, v, steps, args.reading)
-    collected: list[Particles] = []
     stopped: str | None = None
     with ExitStack() as stack:
         sink = stack.enter_context(JsonStates(args, "particles")) if args.json else None
@@ -386,7 +385,6 @@ def simulate_signed(text: str, args: argparse.Namespace) -> int:
         try:
             for t, state in enumerate(run):
                 out.add(state)
-                collected.append(state)
                 if sink is not None:
                     sink.add(t, [[site, str(xv)] for site, xv in state], [])
                 if t:
