@@ -352,7 +352,8 @@ def annotate(
     for n, m in spec_jams(state, boundary):
         entry: dict[str, Any] = {"n": n, "m": m}
         if bracket is not None:
-            entry["basin"] = {c: diagram.basin(state, n, m, a, c) for c in diagram.CONDITIONS}
+            shown = dict.fromkeys([*diagram.CONDITIONS, bracket])
+            entry["basin"] = {c: diagram.basin(state, n, m, a, c) for c in shown}
             entry["bracket"] = entry["basin"][bracket]
         out.append(entry)
     return out
@@ -679,10 +680,10 @@ def register_simulate(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--basin",
-        choices=list(diagram.CONDITIONS),
+        choices=list(diagram.BASIN_CHOICES),
         default="corrected",
         help="with --jams, the brackets show the basin by Theorem 2.1 'corrected' (default, "
-        "docs/ERRATA.md E7) or as 'printed' (the brackets of Fig. 4)",
+        "docs/ERRATA.md E7), as 'printed' (the brackets of Fig. 4), or 'shifted' (E7)",
     )
     parser.add_argument(
         "--signed",

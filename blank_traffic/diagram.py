@@ -14,7 +14,6 @@ from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
-from inspect import signature
 from typing import Any
 
 from blank_traffic import spec
@@ -26,8 +25,10 @@ ENGINE_FROM = 20_000
 #: Rows of a run are collected (to choose one separator and width for all of them) while
 #: the diagram has at most this many cells; a longer run prints its rows as they come.
 BUFFER_CELLS = 10_000
-#: The two readings of Theorem 2.1 (docs/ERRATA.md, E7): as printed, and corrected.
+#: The readings of Theorem 2.1 the footer of --jams shows (docs/ERRATA.md, E7): as
+#: printed, and corrected; --basin may draw any of spec.BASIN_CONDITIONS.
 CONDITIONS = ("printed", "corrected")
+BASIN_CHOICES = tuple(spec.BASIN_CONDITIONS)
 
 
 def states(
@@ -88,17 +89,15 @@ def theorem_applies(a: Fraction, v: Fraction, boundary: str) -> bool:
 
 
 def basin(x: Config, n: int, m: int, a: Fraction, cond: str) -> int | None:
-    """The first site k of BA(x[n, m]) by Theorem 2.1 as printed (``cond="printed"``, None for
-    k = -infinity) or corrected (docs/ERRATA.md, E7).  The one call site of the theorem."""
-    if cond not in CONDITIONS:
-        raise ModelError(f"--basin must be 'printed' or 'corrected', got {cond!r}")
-    if "cond" in signature(spec.basin_by_theorem).parameters:
-        return spec.basin_by_theorem(x, n, m, a, cond=cond)  # type: ignore[call-arg,unused-ignore]
-    if cond == "printed":
-        return spec.basin_by_theorem(x, n, m, a)
-    from blank_traffic.proofs.lifetimes import basin_corrected  # until spec has cond
+    """The first site k of BA(x[n, m]) by Theorem 2.1 under the reading ``cond`` (a name in
+    spec.BASIN_CONDITIONS: "printed", None for k = -infinity; "corrected", docs/ERRATA.md
+    E7; "shifted").  The one call site of the theorem here."""
+    return spec.basin_by_theorem(x, n, m, a, cond)
 
-    return basin_corrected(x, n, m, a)
+
+def basin_weight(x: Config, n: int, m: int, a: Fraction, cond: str) -> int:
+    """W(BA(x[n, m])) under ``cond``: the life-time Theorem 2.1 predicts (e:life-time)."""
+    return spec.lifetime_by_theorem(x, n, m, a, cond)
 
 
 @dataclass(frozen=True)
@@ -138,9 +137,8 @@ def jam_reports(x: Config, a: Fraction, v: Fraction, boundary: str) -> list[JamR
         joining: tuple[int, ...] = ()
         if theorem_applies(a, v, boundary):
             for cond in CONDITIONS:
-                k = basin(x, n, m, a, cond)
-                basins[cond] = k
-                weights[cond] = spec.weight(x, min(n, 0) if k is None else k, m, a)
+                basins[cond] = basin(x, n, m, a, cond)
+                weights[cond] = basin_weight(x, n, m, a, cond)
             joining = spec.basin_by_dynamics(x, n, m, a, v)
         reports.append(JamReport(n, m, life, basins, weights, joining))
     return reports

@@ -339,8 +339,8 @@ def k_text(k: int | None, m: int) -> str:
 def theorem_weight(x: Config, n: int, m: int, a: str, cond: str) -> tuple[int | None, int]:
     """Theorem 2.1 (printed or corrected): k and tau = W(BA); the left tail weighs W(x[0, m])
     on the line (the footnote, docs/ERRATA.md E6)."""
-    k = diagram.basin(x, n, m, Fraction(a), cond)
-    return k, spec.weight(x, min(n, 0) if k is None else k, m, a)
+    acc = Fraction(a)
+    return diagram.basin(x, n, m, acc, cond), diagram.basin_weight(x, n, m, acc, cond)
 
 
 def compute_orbit(e: Example) -> Result:
