@@ -16,7 +16,7 @@ from math import ceil
 
 from blank_traffic import diagram, spec
 from blank_traffic.spec import HOLE, Config, ModelError
-from blank_traffic.spec.jams import at
+from blank_traffic.spec.jams import basin_by_equation
 
 HALF = "1/2"
 
@@ -558,9 +558,10 @@ def compute_single_site(e: Example) -> Result:
     assert e.jam is not None
     x = config(e)
     n, m = e.jam
-    holds = spec.n_holes(x, m, m) + 1 == spec.weight(x, m, m, e.a) and all(
-        at(x, m - i) < 1 - i * Fraction(e.a) for i in (1, 2)
-    )
+    printed = spec.BASIN_CONDITIONS["printed"].look_back
+    assert printed is not None
+    # the algorithm of Theorem 2.1 started at n = m: does k = m satisfy both relations?
+    holds = basin_by_equation(x, m, m, Fraction(e.a), printed) == m
     k, w_printed = theorem_weight(x, n, m, e.a, "printed")
     result = Result()
     result.facts += [
@@ -697,8 +698,9 @@ def show(example: Example) -> list[str]:
             if paper:
                 lines.append(f"    paper: {paper}")
             differs = "" if not paper or paper == computed else "   <- differs"
-            body = wrap(f"{computed}{differs}", " " * 11)
+            body = wrap(computed, " " * 11, 96 - len(differs))
             lines += [f"    spec:  {body[0].strip()}", *body[1:]]
+            lines[-1] += differs
     if e.note:
         lines += [""] + wrap(f"note: {e.note}", "")
     if result.agrees:
