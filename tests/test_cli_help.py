@@ -120,3 +120,17 @@ def test_no_subcommand_is_one_line_and_status_2(capsys: pytest.CaptureFixture[st
     assert main([]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "SUBCOMMAND" in err
+
+
+def test_the_command_line_imports_no_heavy_module() -> None:
+    """Help, version and examples work without the extras: nothing heavy loads on import."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, blank_traffic.cli as c; c.build_parser().format_help(); "
+        "print(sorted(m for m in ('numpy', 'numba', 'z3', 'sympy', 'matplotlib', 'dask') "
+        "if m in sys.modules))"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert done.stdout.strip() == "[]"
