@@ -493,6 +493,8 @@ class JsonStates:
 
     def __init__(self, args: argparse.Namespace, key: str) -> None:
         self.path, self.key = args.json, key
+        boundary = "line" if args.signed else (args.boundary or "ring")
+        drawn = not args.signed and diagram.theorem_applies(args.a, args.v, boundary)
         self.header = {
             "provenance": provenance(),
             "command": "simulate",
@@ -502,7 +504,7 @@ class JsonStates:
             "boundary": "line" if args.signed else (args.boundary or "ring"),
             "signed": bool(args.signed),
             "reading": args.reading if args.signed else None,
-            "basin_drawn": args.basin if args.jams else None,
+            "basin_drawn": args.basin if args.jams and drawn else None,
             "notation": "velocities as exact fractions 'p/q'; a hole is '-1' (Section 1)",
         }
         self.count = 0
