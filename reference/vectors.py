@@ -1,0 +1,658 @@
+"""Conformance vectors generated from the spec alone (``blank-traffic vectors generate``).
+
+Three files, each a header and tests grouped by (boundary, a, v) in the manner of
+C2SP/wycheproof: ``ring.json`` and ``line.json`` (the dynamics T of (e:maps), jams
+(e:jam-def1)-(e:jam-def2), life-times (e:life-def) and basins (Theorem 2.1) on the line,
+the exact time-average velocity on rings) and ``signed.json`` (the signed rules
+(e:dyn-adm1)-(e:adm-cor2) under both readings of docs/ERRATA.md).  ``schema.json`` is
+their JSON Schema.  Inputs come from ``random.Random(1234)`` and the edge sizes 0, 1, 2,
+3, 5, 10, 33 (as ethereum/consensus-specs does), plus every example of the paper and
+every witness of docs/ERRATA.md.  Flags are computed from each test by the predicates of
+``reference.flags``, except the provenance flags (Fig2, Fig4, PaperExample).
+"""
+
+from __future__ import annotations
+
+import json
+import random
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from fractions import Fraction
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from blank_traffic import spec
+from blank_traffic.spec import HOLE, Config, ModelError, NotAdmissible, Particles
+
+from . import flags as F
+from .codec import encode_config, encode_particles, rational
+
+SEED = 1234
+EDGE_SIZES = (0, 1, 2, 3, 5, 10, 33)
+#: T^k x is recorded for these k (and T x itself).
+STEPS = (2, 3, 10)
+#: L(x, i, k), the distance each particle covers, is recorded for these k.
+TRAVEL_STEPS = (3,)
+FILES = ("ring.json", "line.json", "signed.json")
+SCHEMA = "schema.json"
+COMMAND = "blank-traffic vectors generate"
+MODEL = "blank-traffic: M. Blank, J. Stat. Phys. 120 (2005) 627, arXiv:math/0408240"
+
+A_VALUES = ("1/4", "1/3", "1/2", "3/5", "1", "3/2", "2", "3")
+V_VALUES = ("1", "3/2", "2", "3")
+#: v < 1: no particle ever moves; a few groups for the edge.
+SLOW = (("1/4", "1/2"), ("1/2", "1/2"), ("1", "1/2"))
+SIGNED_PARAMS = (("1/2", "1"), ("1/3", "1"), ("1", "1"), ("2", "1"), ("1/2", "2"), ("1", "3/2"))
+RANDOM_PER_GROUP = 9
+SIGNED_PER_GROUP = 40
+
+
+# --- Theorem 2.1's basins: the one place the vectors name a variant ----------------------
+
+
+def basin(x: Config, n: int, m: int, a: Fraction, cond: str) -> int | None:
+    """BA(x[n, m])'s first site k by Theorem 2.1, ``cond`` "printed" (eq:life-time-h),
+    (eq:life-cond) as printed, None for k = -infinity) or "corrected" (docs/ERRATA.md,
+    E7).  The spec's ``basin_by_theorem(..., cond=)`` when it has one, else the spec's
+    printed theorem and proofs.lifetimes.basin_corrected for the corrected one."""
+    try:
+        return spec.basin_by_theorem(x, n, m, a, cond=cond)  # type: ignore[call-arg]
+    except TypeError:
+        pass
+    if cond == "printed":
+        return spec.basin_by_theorem(x, n, m, a)
+    from blank_traffic.proofs.lifetimes import basin_corrected
+
+    return basin_corrected(x, n, m, a)
+
+
+# --- inputs -------------------------------------------------------------------------------
+
+
+def velocity_values(a: Fraction, v: Fraction, rng: random.Random) -> list[Fraction]:
+    """Velocities a configuration may hold: 0, multiples of a, 1 - a, 1/2, v, one random."""
+    values = {Fraction(0), v, Fraction(1, 2), 1 - a}
+    values.update(j * a for j in range(1, 8))
+    q = rng.randint(2, 7)
+    values.add(Fraction(rng.randint(0, int(v * q)), q))
+    return sorted(z for z in values if 0 <= z <= v)
+
+
+def make_admissible(x: list[Fraction], v: Fraction, boundary: str) -> Config:
+    """Lower the velocity the spec names as offending to 0 until (e:adm-pos) holds."""
+    while True:
+        try:
+            return spec.check_admissible(x, v, boundary)
+        except NotAdmissible as err:
+            x[err.site] = Fraction(0)
+
+
+def random_config(
+    rng: random.Random, size: int, count: int, a: Fraction, v: Fraction, boundary: str
+) -> Config:
+    """``count`` particles on ``size`` sites with random velocities, made admissible."""
+    sites = set(rng.sample(range(size), min(count, size)))
+    values = velocity_values(a, v, rng)
+    slow = rng.random() < 0.3  # integer velocities only (NaSch, slow-to-start, Rule 184)
+    pool = [z for z in values if z.denominator == 1] if slow else values
+    x = [rng.choice(pool) if i in sites else HOLE for i in range(size)]
+    return make_admissible(x, v, boundary)
+
+
+def counts_for(rng: random.Random, size: int) -> list[int]:
+    """Particle counts for one size: none or one (lone particle), dense, and random."""
+    if size == 0:
+        return [0]
+    if size == max(EDGE_SIZES):  # long rings are slow to reach their cycle in the spec
+        return sorted({1, size, rng.randint(1, size)})
+    return sorted({1, size, rng.randint(0, size), rng.randint(1, max(1, size // 2))})
+
+
+def random_inputs(
+    rng: random.Random, a: Fraction, v: Fraction, boundary: str
+) -> Iterator[tuple[Config, str]]:
+    """(x, comment) for one group: every edge size, then random sizes 4..16."""
+    for size in EDGE_SIZES:
+        for count in counts_for(rng, size):
+            yield random_config(rng, size, count, a, v, boundary), f"edge size {size}"
+    for _ in range(RANDOM_PER_GROUP):
+        size = rng.randint(4, 16)
+        count = rng.randint(1, size)
+        yield random_config(rng, size, count, a, v, boundary), "random"
+
+
+# --- expected results ---------------------------------------------------------------------
+
+
+def orbit_entries(x: Config, a: Fraction, v: Fraction, boundary: str) -> dict[str, Any]:
+    states = spec.orbit(x, a, v, max(STEPS), boundary)
+    return {
+        "T": encode_config(states[1]),
+        "Tk": [{"k": k, "x": encode_config(states[k])} for k in STEPS],
+    }
+
+
+def travel_entries(x: Config, a: Fraction, v: Fraction, boundary: str) -> list[dict[str, Any]]:
+    return [{"k": k, "L": list(spec.travel(x, a, v, k, boundary))} for k in TRAVEL_STEPS]
+
+
+def jam_details(x: Config, a: Fraction, v: Fraction) -> list[dict[str, Any]]:
+    """Each jam's life-time and basins (line); basins only where Theorem 2.1 is stated,
+    v = 1 and a <= 1."""
+    out = []
+    theorem = v == 1 and a <= 1
+    for n, m in spec.jams(x, "line"):
+        life = spec.lifetime(x, n, m, a, v)
+        entry: dict[str, Any] = {"jam": [n, m], "lifetime": life}
+        if v >= 1:
+            entry["basinByDynamics"] = list(spec.basin_by_dynamics(x, n, m, a, v))
+        if theorem:
+            printed = basin(x, n, m, a, "printed")
+            corrected = basin(x, n, m, a, "corrected")
+            assert corrected is not None
+            entry["basinCorrected"] = corrected
+            entry["weightCorrected"] = spec.weight(x, corrected, m, a)
+            entry["basinPrinted"] = printed
+            entry["weightPrinted"] = spec.lifetime_by_theorem(x, n, m, a)
+        out.append(entry)
+    return out
+
+
+def weight_rows(x: Config, a: Fraction) -> list[list[int]]:
+    """[0, m, W(x[0, m])] (eq:weight-seg) for every particle site m."""
+    return [[0, m, spec.weight(x, 0, m, a)] for m, xm in enumerate(x) if xm >= 0]
+
+
+def dynamics_test(x: Config, a: Fraction, v: Fraction, boundary: str) -> dict[str, Any]:
+    """The input and every expected result of one ring or line test."""
+    expected: dict[str, Any] = orbit_entries(x, a, v, boundary)
+    expected["jams"] = [list(j) for j in spec.jams(x, boundary)]
+    expected["travel"] = travel_entries(x, a, v, boundary)
+    particles = any(xi >= 0 for xi in x)
+    if boundary == "ring":
+        tav = spec.time_average_velocity(x, a, v) if particles else None
+        expected["timeAverageVelocity"] = None if tav is None else rational(tav)
+        if particles and v == 1:
+            rho = spec.density(x)
+            expected["density"] = rational(rho)
+            expected["fundamentalDiagram"] = sorted(
+                rational(z) for z in spec.fundamental_diagram(rho, a, v)
+            )
+    else:
+        expected["jamDetails"] = jam_details(x, a, v)
+        expected["weights"] = weight_rows(x, a)
+    return {"input": {"x": encode_config(x)}, "expected": expected}
+
+
+def signed_test(particles: Particles, a: Fraction, v: Fraction) -> dict[str, Any]:
+    """One step under each reading; the figure reading also T^k (it keeps (e:adm))."""
+    expected: dict[str, Any] = {}
+    for reading in spec.READINGS:
+        after = spec.signed_step(particles, a, v, reading)
+        expected[reading] = {
+            "T": encode_particles(after),
+            "admissible": spec.signed_admissible(after, v),
+        }
+    state, orbit = particles, []
+    for k in range(1, max(STEPS) + 1):
+        state = spec.signed_step(state, a, v, "figure")
+        if k in STEPS:
+            orbit.append({"k": k, "x": encode_particles(state)})
+    expected["figure"]["Tk"] = orbit
+    return {"input": {"x": encode_particles(particles)}, "expected": expected}
+
+
+# --- the paper's examples and the errata's witnesses --------------------------------------
+
+
+@dataclass(frozen=True)
+class Example:
+    """A configuration from the paper or docs/ERRATA.md, with where it is from."""
+
+    text: str  # the paper's notation (spec.parse), or site:velocity for signed
+    a: str
+    v: str
+    boundary: str  # "ring", "line" or "signed"
+    comment: str
+    flags: tuple[str, ...] = field(default=())  # provenance flags (not computable)
+
+
+FIG2 = [
+    "1 . . . . . -1 . 1 . 0 0 0 . 0 0 . . . . .",
+    ". 1 . . . -a . . . 0 0 0 a . 0 a . . . . .",
+    ". . 1 . . 0 . . . 0 0 0 1 . 0 1 . . . . .",
+    ". . . 1 . a . . . 0 0 a . 0 a . 1 . . . .",
+    ". . . . 0 1 . . . 0 0 1 . 0 1 . . 1 . . .",
+    ". . . . a . 1 . . 0 a . 0 a . 1 . . 1 . .",
+]
+FIG4 = {
+    "left": ["..[.1..0]", "...[.1.a]", "....[.0]", ".....[a]"],
+    "right": [".0[...00]", ".a.[..0a]", ".1..[.0]", "..1..[a]"],
+}
+
+
+def paper_examples() -> list[Example]:
+    """Every example of the paper that is a configuration (the Fig. 4 rows without their
+    brackets, the first cells at site 0)."""
+    half = "1/2"
+    out = [
+        Example(row, half, "1", "ring", f"Section 1, the period-6 example, t = {t}", ("PaperExample",))
+        for t, row in enumerate(["01..1.", "a.1..0", "1..1.0", ".1..0a"])
+    ]
+    out.append(
+        Example(
+            ".a...0...1...001...000a.1",
+            half,
+            "1",
+            "line",
+            "Section 2, the example of jams after (e:jam-def2)",
+            ("PaperExample",),
+        )
+    )
+    for t, row in enumerate(FIG2):
+        out.append(Example(row, half, "1", "signed", f"Fig. 2 (ex:model-dyn), row t = {t}", ("Fig2", "PaperExample")))
+    for t, row in enumerate(FIG2[2:], start=2):
+        out.append(
+            Example(row, half, "1", "line", f"Fig. 2 (ex:model-dyn), row t = {t}, no negative velocity left", ("Fig2", "PaperExample"))
+        )
+    for panel, rows in FIG4.items():
+        for t, row in enumerate(rows):
+            cells = row.replace("[", "").replace("]", "")
+            out.append(
+                Example(cells, half, "1", "line", f"Fig. 4 (ex:BA-dyn), {panel} panel, t = {t}", ("Fig4", "PaperExample"))
+            )
+    out.append(
+        Example(
+            ".a...00",
+            half,
+            "1",
+            "line",
+            "after Fig. 4: the right panel with velocity a at the first particle",
+            ("Fig4", "PaperExample"),
+        )
+    )
+    out.append(
+        Example(
+            "1." * 12 + "0." + "1." * 4,
+            half,
+            "1",
+            "line",
+            "end of Section 4 (Theorem 4.2's proof): free particles at even sites, one stopped",
+            ("PaperExample",),
+        )
+    )
+    return out
+
+
+def errata_witnesses() -> list[Example]:
+    """Every witness of docs/ERRATA.md and every counterexample of proofs/manifest.json."""
+    return [
+        Example(FIG2[0], "1/2", "1", "signed", "E1-E3: Fig. 2, row 0", ("Fig2",)),
+        Example("0:0 1:-1/2", "1/2", "1", "signed", "E4: the literal floor puts two particles on one site"),
+        Example("0:1 2:-1/2", "1/2", "1", "signed", "E4: signed-collision:literal counterexample"),
+        Example("0:0 4:-1", "1/2", "1", "signed", "E4: signed-adm-preservation:literal counterexample"),
+        Example("0:1 6:-1", "1/2", "1", "signed", "E4: without the minus sign of (e:adm-cor2), velocity 2 > v"),
+        Example("-1:-1 0:1", "1", "1", "signed", "mass-conservation:signed: the constant 2 is attained"),
+        Example(".1.a", "1/2", "1", "line", "E5: the footnote's .1.a -> ..01"),
+        Example("0.0", "1", "1", "line", "E6: Theorem 2.1 at a = 1"),
+        Example("0 . 0", "1", "1", "line", "E6: thm-2.1 counterexample"),
+        Example("0..0", "1/2", "1", "line", "E7.1: x_0 = 0 = 1 - 2a fails the strict <"),
+        Example("0.0", "1/3", "1", "line", "E7.2: (eq:life-time-h) skips its zero at a jump"),
+        Example(".a...0a", "1/2", "1", "line", "E7.3: Fig. 4, right panel, t = 1, unbracketed"),
+        Example("2/3 . 2/3", "1/3", "1", "line", "E7.4: thm-2.1:a<1/2 counterexample"),
+        Example("a.0", "1/2", "1", "line", "E7.1: with <= in (eq:life-cond) this one fails"),
+        Example("0 . a", "1/2", "1", "line", "E7: thm-2.1:a<1 counterexample"),
+        Example("0 0 2/3", "1/3", "1", "line", "E8: a single-site basin needs k <= n"),
+        Example(". . . . . . . . . 0", "1/2", "1", "ring", "E9: rho = 1/10, FD = {1}, not {0, 1}"),
+        Example("0 . . . . 2", "1", "2", "line", "E10: the gap grows to 8 > 5 + w v after 3 steps"),
+        Example("3/4 2", "1", "2", "line", "E10: vel-lim counterexample"),
+        Example(". 0", "1/2", "1", "line", "E11: the basin has N = 2 sites, M = 1, w M + M = 3"),
+        Example("1", "1/2", "1", "line", "E12: N_p(x[0, 0]) = 1 but W = w(1) = 0"),
+        Example("1", "1", "1", "line", "mass-conservation:sharp: the footnote's constant 1"),
+    ]
+
+
+def example_config(ex: Example) -> Config | Particles:
+    if ex.boundary == "signed":
+        if ":" in ex.text:
+            from .codec import decode_particles
+
+            return decode_particles(ex.text)
+        return spec.parse_signed(ex.text, ex.a)
+    return spec.parse(ex.text, ex.a)
+
+
+# --- assembling the files -----------------------------------------------------------------
+
+
+Key = tuple[str, str, str]  # (boundary, a, v) as strings
+
+
+def build_tests() -> dict[str, dict[Key, list[dict[str, Any]]]]:
+    """Every test of every file, grouped; flags assigned, tcIds not yet."""
+    rng = random.Random(SEED)
+    files: dict[str, dict[Key, list[dict[str, Any]]]] = {name: {} for name in FILES}
+
+    def add(boundary: str, a: str, v: str, test: dict[str, Any], comment: str, given=()) -> None:
+        name = f"{boundary}.json"
+        group = files[name].setdefault((boundary, a, v), [])
+        for old in group:
+            if old["input"] == test["input"]:
+                old["comment"] = f"{old['comment']}; {comment}" if comment not in old["comment"] else old["comment"]
+                old["flags"] = sorted({*old["flags"], *given})
+                return
+        acc, vmax = Fraction(a), Fraction(v)
+        computed = F.flags_of(boundary, acc, vmax, test)
+        group.append({"comment": comment, "flags": sorted({*computed, *given}), **test})
+
+    for ex in paper_examples() + errata_witnesses():
+        acc, vmax = Fraction(ex.a), Fraction(ex.v)
+        x = example_config(ex)
+        if ex.boundary == "signed":
+            test = signed_test(x, acc, vmax)  # type: ignore[arg-type]
+        else:
+            test = dynamics_test(x, acc, vmax, ex.boundary)  # type: ignore[arg-type]
+        add(ex.boundary, rational(acc), rational(vmax), test, ex.comment, ex.flags)
+
+    params = [(a, v) for a in A_VALUES for v in V_VALUES] + list(SLOW)
+    for boundary in ("ring", "line"):
+        for a, v in params:
+            acc, vmax = Fraction(a), Fraction(v)
+            for x, comment in random_inputs(rng, acc, vmax, boundary):
+                add(boundary, a, v, dynamics_test(x, acc, vmax, boundary), comment)
+    for a, v in SIGNED_PARAMS:
+        acc, vmax = Fraction(a), Fraction(v)
+        for particles, comment in random_signed(rng, acc, vmax):
+            add("signed", a, v, signed_test(particles, acc, vmax), comment)
+    return files
+
+
+def random_signed(rng: random.Random, a: Fraction, v: Fraction) -> Iterator[tuple[Particles, str]]:
+    """Signed particles on windows of the edge sizes and random ones, made admissible."""
+    sizes = [*EDGE_SIZES, *(rng.randint(2, 12) for _ in range(SIGNED_PER_GROUP - len(EDGE_SIZES)))]
+    q = max(a.denominator, 2)
+    grid = [Fraction(j, q) for j in range(-int(v * q), int(v * q) + 1)]
+    for count in sizes:
+        sites = sorted(rng.sample(range(-2 * count, 3 * count + 1), count))
+        velocities = [rng.choice(grid) for _ in sites]
+        yield make_signed_admissible(sites, velocities, v), f"{count} particles"
+
+
+def make_signed_admissible(sites: list[int], vel: list[Fraction], v: Fraction) -> Particles:
+    """Set the velocity of the particle the spec names as offending, and of its right
+    neighbour, to 0 until (e:adm) holds."""
+    while True:
+        particles = tuple(zip(sites, vel, strict=True))
+        try:
+            spec.signed_step(particles, 1, v, "figure")
+            return particles
+        except NotAdmissible as err:
+            k = sites.index(err.site)
+            vel[k] = Fraction(0)
+            if k + 1 < len(vel):
+                vel[k + 1] = Fraction(0)
+
+
+def flag_descriptions(used: set[str]) -> dict[str, str]:
+    return {name: F.DESCRIPTIONS[name] for name in sorted(used)}
+
+
+def document(name: str, groups: dict[Key, list[dict[str, Any]]]) -> dict[str, Any]:
+    """One file: the header and its groups, tcIds numbered from 1 in file order."""
+    from blank_traffic import __version__
+
+    tc = 0
+    out_groups = []
+    used: set[str] = set()
+    for (boundary, a, v), tests in sorted(groups.items(), key=lambda kv: group_order(kv[0])):
+        numbered = []
+        for test in tests:
+            tc += 1
+            used.update(test["flags"])
+            numbered.append({"tcId": tc, **test})
+        out_groups.append({"boundary": boundary, "a": a, "v": v, "tests": numbered})
+    return {
+        "model": MODEL,
+        "version": __version__,
+        "generator": f"{COMMAND}   (blank_traffic.reference.vectors, seed {SEED})",
+        "schema": SCHEMA,
+        "numberOfTests": tc,
+        "notes": NOTES[name],
+        "flags": flag_descriptions(used),
+        "testGroups": out_groups,
+    }
+
+
+def group_order(key: Key) -> tuple[str, Fraction, Fraction]:
+    return key[0], Fraction(key[1]), Fraction(key[2])
+
+
+NOTES = {
+    "ring.json": (
+        "boundary ring: x is one spatial period, sites 0..L-1. T is (e:maps), T^k its k-th "
+        "iterate; jams (e:jam-def1)-(e:jam-def2) as [n, m] with 0 <= n < L and m possibly "
+        "past L - 1; travel L(x, i, k) per particle in initial site order; "
+        "timeAverageVelocity lim L(x, i, t)/t exactly (null without particles); for v = 1 "
+        "density and fundamentalDiagram (e:00) at that density (docs/ERRATA.md, E9)."
+    ),
+    "line.json": (
+        "boundary line: x is the window of Z from site 0, every other site a hole; T x is "
+        "extended on the right just enough to hold every particle (trailing holes carry no "
+        "information). jamDetails: lifetime = min{t : |J(t)| = 0} (docs/ERRATA.md, E5), "
+        "null when J outlives w (m + 1) steps (always for v < 1); basinByDynamics the "
+        "initial sites of every particle that ever belongs to J(t) (v >= 1); for v = 1, "
+        "a <= 1 (Theorem 2.1) basinCorrected k with tau = weightCorrected = W(x[k, m]) "
+        "(E7) and basinPrinted k by (eq:life-time-h), (eq:life-cond) as printed, null for "
+        "k = -infinity, weightPrinted its weight (the left tail x[min(n, 0), m] for null); "
+        "weights [0, m, W(x[0, m])] (eq:weight-seg) at every particle site m."
+    ),
+    "signed.json": (
+        "signed velocities on Z: x is a list of site:velocity tokens. literal and figure "
+        "are the two readings of (e:dyn-adm1)-(e:adm-cor2) (docs/ERRATA.md, E1-E4): T is "
+        "one step, admissible whether (e:adm) holds after it; figure.Tk the figure "
+        "reading's k-th iterate (it preserves (e:adm), so every iterate is defined)."
+    ),
+}
+
+
+def dumps(doc: dict[str, Any]) -> str:
+    """Indented header and groups, one line per test (small files, readable diffs)."""
+    groups = doc["testGroups"]
+    head = {k: val for k, val in doc.items() if k != "testGroups"}
+    lines = [json.dumps(head, indent=1)[:-2] + ","]
+    lines.append(' "testGroups": [')
+    for g, group in enumerate(groups):
+        meta = {k: val for k, val in group.items() if k != "tests"}
+        lines.append("  " + json.dumps(meta)[:-1] + ', "tests": [')
+        tests = group["tests"]
+        for t, test in enumerate(tests):
+            lines.append("   " + json.dumps(test) + ("," if t + 1 < len(tests) else ""))
+        lines.append("  ]}" + ("," if g + 1 < len(groups) else ""))
+    lines.append(" ]")
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+def generate() -> dict[str, str]:
+    """Every file's text: the three vector files and the schema."""
+    files = build_tests()
+    out = {name: dumps(document(name, files[name])) for name in FILES}
+    out[SCHEMA] = json.dumps(schema(), indent=1) + "\n"
+    return out
+
+
+def write(out_dir: str | Path) -> list[Path]:
+    """Generate into ``out_dir`` (which must exist), each file written atomically."""
+    from blank_traffic.output import write_text
+
+    folder = Path(out_dir)
+    if not folder.is_dir():
+        raise ModelError(f"--out {folder}: not a folder; create it first")
+    paths = []
+    for name, text in generate().items():
+        write_text(folder / name, text)
+        paths.append(folder / name)
+    return paths
+
+
+# --- reading ------------------------------------------------------------------------------
+
+
+def default_dir() -> Path:
+    """The shipped vectors (package blank_traffic.vectors, the repository's vectors/)."""
+    return Path(str(resources.files("blank_traffic.vectors")))
+
+
+def load(folder: str | Path | None = None) -> dict[str, dict[str, Any]]:
+    """Every vector file of ``folder`` (default: the shipped ones), by file name."""
+    root = default_dir() if folder is None else Path(folder)
+    out = {}
+    for name in FILES:
+        path = root / name
+        if not path.is_file():
+            raise ModelError(f"--vectors {root}: {name} is missing; run {COMMAND} --out {root}")
+        out[name] = json.loads(path.read_text(encoding="utf-8"))
+    return out
+
+
+# --- the schema ---------------------------------------------------------------------------
+
+
+def schema() -> dict[str, Any]:
+    """JSON Schema (draft 2020-12) of the three vector files."""
+    rat = {"type": "string", "pattern": r"^-?(0|[1-9][0-9]*)(/[1-9][0-9]*)?$"}
+    token = r"(\.|0|[1-9][0-9]*(/[1-9][0-9]*)?|0/1)"
+    config = {"type": "string", "pattern": rf"^({token}( {token})*)?$"}
+    ptoken = r"-?[0-9]+:-?(0|[1-9][0-9]*)(/[1-9][0-9]*)?"
+    particles = {"type": "string", "pattern": rf"^({ptoken}( {ptoken})*)?$"}
+    jam = {"type": "array", "items": {"type": "integer"}, "minItems": 2, "maxItems": 2}
+    site_or_null = {"type": ["integer", "null"]}
+    tk = {
+        "type": "array",
+        "items": {
+            "type": "object",
+            "required": ["k", "x"],
+            "additionalProperties": False,
+            "properties": {"k": {"type": "integer", "minimum": 0}, "x": {"$ref": "#/$defs/X"}},
+        },
+    }
+    dyn_expected = {
+        "type": "object",
+        "required": ["T", "Tk", "jams", "travel"],
+        "additionalProperties": False,
+        "properties": {
+            "T": config,
+            "Tk": tk,
+            "jams": {"type": "array", "items": jam},
+            "travel": {
+                "type": "array",
+                "items": {
+                    "type": "object",
+                    "required": ["k", "L"],
+                    "additionalProperties": False,
+                    "properties": {
+                        "k": {"type": "integer"},
+                        "L": {"type": "array", "items": {"type": "integer", "minimum": 0}},
+                    },
+                },
+            },
+            "timeAverageVelocity": {"anyOf": [rat, {"type": "null"}]},
+            "density": rat,
+            "fundamentalDiagram": {"type": "array", "items": rat, "minItems": 1},
+            "weights": {
+                "type": "array",
+                "items": {"type": "array", "items": {"type": "integer"}, "minItems": 3, "maxItems": 3},
+            },
+            "jamDetails": {
+                "type": "array",
+                "items": {
+                    "type": "object",
+                    "required": ["jam", "lifetime"],
+                    "additionalProperties": False,
+                    "properties": {
+                        "jam": jam,
+                        "lifetime": {"type": ["integer", "null"], "minimum": 1},
+                        "basinByDynamics": {"type": "array", "items": {"type": "integer"}},
+                        "basinCorrected": {"type": "integer"},
+                        "weightCorrected": {"type": "integer"},
+                        "basinPrinted": site_or_null,
+                        "weightPrinted": {"type": "integer"},
+                    },
+                },
+            },
+        },
+    }
+    reading = {
+        "type": "object",
+        "required": ["T", "admissible"],
+        "additionalProperties": False,
+        "properties": {"T": particles, "admissible": {"type": "boolean"}, "Tk": tk},
+    }
+    signed_expected = {
+        "type": "object",
+        "required": ["literal", "figure"],
+        "additionalProperties": False,
+        "properties": {"literal": reading, "figure": reading},
+    }
+
+    def test_of(expected: dict[str, Any]) -> dict[str, Any]:
+        return {
+            "type": "object",
+            "required": ["tcId", "comment", "flags", "input", "expected"],
+            "additionalProperties": False,
+            "properties": {
+                "tcId": {"type": "integer", "minimum": 1},
+                "comment": {"type": "string"},
+                "flags": {"type": "array", "items": {"type": "string"}, "uniqueItems": True},
+                "input": {
+                    "type": "object",
+                    "required": ["x"],
+                    "additionalProperties": False,
+                    "properties": {"x": {"$ref": "#/$defs/X"}},
+                },
+                "expected": expected,
+            },
+        }
+
+    def file_of(boundaries: list[str], x: dict[str, Any], expected: dict[str, Any]):
+        return {
+            "type": "object",
+            "required": ["model", "version", "generator", "schema", "numberOfTests", "flags", "testGroups"],
+            "properties": {
+                "model": {"type": "string"},
+                "version": {"type": "string"},
+                "generator": {"type": "string"},
+                "schema": {"const": SCHEMA},
+                "numberOfTests": {"type": "integer", "minimum": 0},
+                "notes": {"type": "string"},
+                "flags": {"type": "object", "additionalProperties": {"type": "string"}},
+                "testGroups": {
+                    "type": "array",
+                    "items": {
+                        "type": "object",
+                        "required": ["boundary", "a", "v", "tests"],
+                        "additionalProperties": False,
+                        "properties": {
+                            "boundary": {"enum": boundaries},
+                            "a": rat,
+                            "v": rat,
+                            "tests": {"type": "array", "items": test_of(expected)},
+                        },
+                    },
+                },
+            },
+        }
+
+    return {
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "$id": "https://github.com/blank-traffic/blank-traffic/vectors/schema.json",
+        "title": "blank-traffic conformance vectors",
+        "description": "ring.json and line.json match #/$defs/dynamics, signed.json #/$defs/signed.",
+        "$defs": {
+            "X": {"anyOf": [config, particles]},
+            "dynamics": file_of(["ring", "line"], config, dyn_expected),
+            "signed": file_of(["signed"], particles, signed_expected),
+        },
+        "oneOf": [{"$ref": "#/$defs/dynamics"}, {"$ref": "#/$defs/signed"}],
+    }
