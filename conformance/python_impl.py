@@ -4,7 +4,7 @@ what the fast engine computes (T, T^k, the distances L(x, i, t), the time-averag
 velocity on rings); the spec answers the rest (jams, life-times, basins, weights, the
 fundamental diagram, the signed rules), which impl does not implement.
 
-    blank-traffic conformance -- python conformance/python_impl.py [--backend numpy]
+    blank-traffic conformance -- python conformance/python_impl.py [--backend numba]
 """
 
 from __future__ import annotations
@@ -61,7 +61,12 @@ def answer(req: dict[str, Any], backend: str) -> Any:
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--backend", default="auto", choices=["auto", "numba", "numpy"])
+    parser.add_argument(
+        "--backend",
+        default="numpy",
+        choices=["auto", "numba", "numpy"],
+        help="impl kernels (default numpy: no compile time at start-up)",
+    )
     backend = parser.parse_args().backend
     for line in sys.stdin:
         req = json.loads(line)

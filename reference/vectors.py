@@ -288,7 +288,8 @@ def paper_examples() -> list[Example]:
 def errata_witnesses() -> list[Example]:
     """Every witness of docs/ERRATA.md and every counterexample of proofs/manifest.json."""
     return [
-        Example(FIG2[0], "1/2", "1", "signed", "E1-E3: Fig. 2, row 0", ("Fig2",)),
+        Example(FIG2[1], "1/2", "1", "signed", "E1: Fig. 2, row 1 (-a at site 5)", ("Fig2",)),
+        Example(FIG2[0], "1/2", "1", "signed", "E2, E3: Fig. 2, row 0", ("Fig2",)),
         Example("0:0 1:-1/2", "1/2", "1", "signed", "E4: the literal floor puts two particles on one site"),
         Example("0:1 2:-1/2", "1/2", "1", "signed", "E4: signed-collision:literal counterexample"),
         Example("0:0 4:-1", "1/2", "1", "signed", "E4: signed-adm-preservation:literal counterexample"),

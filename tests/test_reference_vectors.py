@@ -1,0 +1,158 @@
+"""The conformance vectors: valid by their schema, up to date with the spec, every flag
+and every example of the paper and witness of docs/ERRATA.md present."""
+
+from __future__ import annotations
+
+import json
+from collections import Counter
+from fractions import Fraction
+from importlib import resources
+from pathlib import Path
+
+import jsonschema
+import pytest
+from blank_traffic import spec
+from blank_traffic.reference import flags as F
+from blank_traffic.reference import vectors as V
+from blank_traffic.reference.codec import decode_config, encode_config
+
+ROOT = Path(__file__).resolve().parent.parent
+VECTORS = ROOT / "vectors"
+
+
+@pytest.fixture(scope="module")
+def docs() -> dict[str, dict]:
+    return V.load(VECTORS)
+
+
+def all_tests(docs: dict[str, dict]):
+    for name, doc in docs.items():
+        for group in doc["testGroups"]:
+            for test in group["tests"]:
+                yield name, group, test
+
+
+def test_checked_in_vectors_up_to_date(tmp_path: Path) -> None:
+    """As BLAKE3's test: regenerate from the spec and compare byte for byte."""
+    V.write(tmp_path)
+    for name in (*V.FILES, V.SCHEMA):
+        fresh = (tmp_path / name).read_text(encoding="utf-8")
+        checked_in = (VECTORS / name).read_text(encoding="utf-8")
+        assert fresh == checked_in, (
+            f"vectors/{name} differs from what the spec generates; regenerate with: "
+            "blank-traffic vectors generate --out vectors"
+        )
+
+
+def test_every_file_is_valid_by_the_schema(docs: dict[str, dict]) -> None:
+    schema = json.loads((VECTORS / V.SCHEMA).read_text())
+    jsonschema.Draft202012Validator.check_schema(schema)
+    validator = jsonschema.Draft202012Validator(schema)
+    for name, doc in docs.items():
+        errors = sorted(validator.iter_errors(doc), key=lambda e: e.path)
+        assert not errors, f"{name}: {errors[0].message} at {list(errors[0].path)}"
+    broken = json.loads(json.dumps(docs["ring.json"]))
+    broken["testGroups"][0]["tests"][0]["expected"]["T"] = "0 1.5"
+    assert not validator.is_valid(broken)  # the schema does reject a float token
+
+
+def test_headers_count_and_describe(docs: dict[str, dict]) -> None:
+    for name, doc in docs.items():
+        tests = [t for g in doc["testGroups"] for t in g["tests"]]
+        assert doc["numberOfTests"] == len(tests)
+        assert [t["tcId"] for t in tests] == list(range(1, len(tests) + 1))
+        used = {f for t in tests for f in t["flags"]}
+        assert set(doc["flags"]) == used, name
+        assert V.COMMAND in doc["generator"] and doc["schema"] == V.SCHEMA
+        keys = [(g["boundary"], g["a"], g["v"]) for g in doc["testGroups"]]
+        assert len(keys) == len(set(keys)), f"{name}: a (boundary, a, v) group twice"
+
+
+def test_enough_tests_and_every_flag_five_times(docs: dict[str, dict]) -> None:
+    counts = Counter(f for _, _, t in all_tests(docs) for f in t["flags"])
+    assert sum(doc["numberOfTests"] for doc in docs.values()) >= 2000
+    assert set(counts) == set(F.DESCRIPTIONS)
+    assert min(counts.values()) >= 5, {f: n for f, n in counts.items() if n < 5}
+
+
+def test_shipped_vectors_are_the_repository_ones() -> None:
+    shipped = Path(str(resources.files("blank_traffic.vectors")))
+    for name in V.FILES:
+        assert (shipped / name).read_bytes() == (VECTORS / name).read_bytes()
+
+
+def find(docs: dict[str, dict], boundary: str, a: str, v: str, x: str) -> dict:
+    name = f"{boundary}.json"
+    for group in docs[name]["testGroups"]:
+        if (group["boundary"], group["a"], group["v"]) == (boundary, a, v):
+            for test in group["tests"]:
+                if test["input"]["x"] == x:
+                    return test
+    raise AssertionError(f"no vector for {x!r} ({boundary}, a = {a}, v = {v})")
+
+
+#: The erratum flag (or flags) each witness must carry, by its comment's prefix.
+WITNESS_FLAGS = {
+    "E1": {"E1"},
+    "E2, E3": {"E2", "E3"},
+    "E4": {"E4"},
+    "E5": {"E5"},
+    "E6": {"E6"},
+    "E7": {"E7"},
+    "E8": {"E8"},
+    "E9": {"E9"},
+    "E10": {"E10"},
+    "E11": {"E11"},
+    "E12": {"E12"},
+}
+
+
+@pytest.mark.parametrize("example", V.paper_examples() + V.errata_witnesses(), ids=str)
+def test_every_example_and_witness_is_a_vector(docs: dict[str, dict], example: V.Example) -> None:
+    config = V.example_config(example)
+    a, v = str(Fraction(example.a)), str(Fraction(example.v))
+    if example.boundary == "signed":
+        from blank_traffic.reference.codec import encode_particles
+
+        text = encode_particles(config)  # type: ignore[arg-type]
+    else:
+        text = encode_config(config)  # type: ignore[arg-type]
+    test = find(docs, example.boundary, a, v, text)
+    assert example.comment in test["comment"]
+    assert set(example.flags) <= set(test["flags"])
+    prefix = example.comment.split(":")[0]
+    if prefix in WITNESS_FLAGS:
+        assert WITNESS_FLAGS[prefix] <= set(test["flags"]), (example.comment, test["flags"])
+
+
+def test_vectors_reproduce_the_paper(docs: dict[str, dict]) -> None:
+    """Spot checks against the paper itself, not the spec: Section 1's orbit, Fig. 2's
+    rows on the line and under the figure reading, Fig. 4's life-times."""
+    half = "1/2"
+    ring = find(docs, "ring", half, "1", encode_config(spec.parse("01..1.", half)))
+    assert [e["x"] for e in ring["expected"]["Tk"] if e["k"] in (2, 3)] == [
+        encode_config(spec.parse(row, half)) for row in ("1..1.0", ".1..0a")
+    ]
+    for t in range(2, 5):
+        row = find(docs, "line", half, "1", encode_config(spec.parse(V.FIG2[t], half)))
+        nxt = spec.parse(V.FIG2[t + 1], half)
+        assert decode_config(row["expected"]["T"])[: len(nxt)] == nxt
+    for t in range(len(V.FIG2) - 1):
+        from blank_traffic.reference.codec import encode_particles
+
+        row = find(docs, "signed", half, "1", encode_particles(spec.parse_signed(V.FIG2[t], half)))
+        want = encode_particles(spec.parse_signed(V.FIG2[t + 1], half))
+        assert row["expected"]["figure"]["T"] == want
+    for panel in V.FIG4.values():
+        for t, cells in enumerate(panel):
+            x = spec.parse(cells.replace("[", "").replace("]", ""), half)
+            test = find(docs, "line", half, "1", encode_config(x))
+            assert test["expected"]["jamDetails"][-1]["lifetime"] == 4 - t
+
+
+def test_the_predicates_can_fail() -> None:
+    """Each computed flag is absent on some test (no predicate is constantly true)."""
+    docs = V.load(VECTORS)
+    counts = Counter(f for _, _, t in all_tests(docs) for f in t["flags"])
+    total = sum(doc["numberOfTests"] for doc in docs.values())
+    assert all(counts[name] < total for name in F.PREDICATES)
