@@ -62,6 +62,12 @@ def register_conformance(parser: argparse.ArgumentParser) -> None:
         "--timeout", type=float, default=10.0, help="seconds per request before a restart"
     )
     parser.add_argument(
+        "--startup-timeout",
+        type=float,
+        default=30.0,
+        help="extra seconds a fresh process may take for its first answer (default 30)",
+    )
+    parser.add_argument(
         "--max-restarts",
         type=int,
         default=20,
@@ -82,12 +88,16 @@ def cmd_conformance(args: argparse.Namespace) -> int:
         raise ModelError("conformance needs the adapter's command after --, e.g. -- ./blank_step")
     if args.timeout <= 0:
         raise ModelError(f"--timeout must be positive, got {args.timeout}")
+    if args.startup_timeout < 0:
+        raise ModelError(f"--startup-timeout must be >= 0, got {args.startup_timeout}")
     if args.report is not None:
         from blank_traffic.output import check_writable
 
         check_writable(args.report, "--report")
     vectors = load(args.vectors)
-    results, not_run = check(command, vectors, args.only, args.timeout, args.max_restarts)
+    results, not_run = check(
+        command, vectors, args.only, args.timeout, args.max_restarts, args.startup_timeout
+    )
     for line in report_lines(results, not_run, args.verbose):
         print(line)
     sys.stdout.flush()

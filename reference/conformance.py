@@ -181,9 +181,11 @@ def is_int(value: Any) -> bool:
 class Adapter:
     """The implementation under test: one process at a time, restarted when it fails."""
 
-    def __init__(self, command: list[str], timeout: float) -> None:
+    def __init__(self, command: list[str], timeout: float, startup: float = 30.0) -> None:
         self.command = command
         self.timeout = timeout
+        self.startup = startup  # extra seconds for the first answer of a fresh process
+        self.fresh = False
         self.proc: subprocess.Popen[bytes] | None = None
         self.buffer = b""
         self.restarts = 0
@@ -205,6 +207,7 @@ class Adapter:
                 "give the adapter's command after --"
             ) from None
         self.buffer = b""
+        self.fresh = True
 
     def stop(self) -> None:
         if self.proc is None:
@@ -287,7 +290,8 @@ class Adapter:
         """The next line of output, None at end of file, b"\\0timeout" on a timeout."""
         assert self.proc is not None and self.proc.stdout is not None
         fd = self.proc.stdout.fileno()
-        deadline = time.monotonic() + self.timeout
+        deadline = time.monotonic() + self.timeout + (self.startup if self.fresh else 0)
+        self.fresh = False
         while b"\n" not in self.buffer:
             left = deadline - time.monotonic()
             if left <= 0:
@@ -323,6 +327,7 @@ def check(
     only: str | None = None,
     timeout: float = 10.0,
     max_restarts: int = 20,
+    startup: float = 30.0,
 ) -> tuple[list[CaseResult], list[Case]]:
     """Run every case; (results, cases not run because the adapter failed more than
     ``max_restarts`` times in a row without one well-formed response)."""
@@ -330,7 +335,7 @@ def check(
     if only is not None and not todo:
         known = sorted({f for doc in vectors.values() for f in doc["flags"]})
         raise ModelError(f"--only {only}: no test has that flag; flags are {', '.join(known)}")
-    adapter = Adapter(command, timeout)
+    adapter = Adapter(command, timeout, startup)
     results: list[CaseResult] = []
     try:
         for k, case in enumerate(todo):
