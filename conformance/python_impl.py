@@ -15,13 +15,14 @@ import sys
 from fractions import Fraction
 from typing import Any
 
-from blank_traffic import impl, spec
 from blank_traffic.reference.codec import (
     decode_config,
     decode_particles,
     encode_config,
     encode_particles,
 )
+
+from blank_traffic import impl, spec
 
 
 def answer(req: dict[str, Any], backend: str) -> Any:
@@ -51,9 +52,7 @@ def answer(req: dict[str, Any], backend: str) -> Any:
     if op == "basin_by_dynamics":
         return list(spec.basin_by_dynamics(x, n, m, a, v))
     if op == "basin":
-        from blank_traffic.reference.vectors import basin
-
-        return basin(x, n, m, a, req["cond"])
+        return spec.basin_by_theorem(x, n, m, a, req["cond"])
     if op == "weight":
         return spec.weight(x, n, m, a)
     raise KeyError(op)

@@ -24,7 +24,9 @@ def register_vectors(parser: argparse.ArgumentParser) -> None:
     trace = sub.add_parser("trace", help="write docs/TRACEABILITY.md from the code")
     trace.description = "Regenerate docs/TRACEABILITY.md: one row per label of the paper."
     trace.add_argument(
-        "--out", default="docs/TRACEABILITY.md", help="file to write (default: docs/TRACEABILITY.md)"
+        "--out",
+        default="docs/TRACEABILITY.md",
+        help="file to write (default: docs/TRACEABILITY.md)",
     )
     trace.set_defaults(run=cmd_trace)
 
@@ -74,7 +76,9 @@ def register_conformance(parser: argparse.ArgumentParser) -> None:
         help="give up after this many restarts in a row without a response (default 20)",
     )
     parser.add_argument("--report", default=None, metavar="FILE", help="write a JSON report")
-    parser.add_argument("--verbose", action="store_true", help="print every tcId, not only failures")
+    parser.add_argument(
+        "--verbose", action="store_true", help="print every tcId, not only failures"
+    )
     parser.add_argument("command", nargs=argparse.REMAINDER, help="-- COMMAND [ARGS...]")
     parser.set_defaults(run=cmd_conformance)
 

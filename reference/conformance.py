@@ -82,7 +82,11 @@ def cases(vectors: dict[str, dict[str, Any]], only: str | None = None) -> Iterat
                 if only is not None and only not in test["flags"]:
                     continue
                 yield Case(
-                    name, test["tcId"], test["comment"], test["flags"], list(requests(name, group, test))
+                    name,
+                    test["tcId"],
+                    test["comment"],
+                    test["flags"],
+                    list(requests(name, group, test)),
                 )
 
 
@@ -103,7 +107,12 @@ def requests(name: str, group: dict[str, Any], test: dict[str, Any]) -> Iterator
             yield req("signed_step", exp[reading]["T"], "particles", f":{reading}", reading=reading)
         for entry in exp["figure"]["Tk"]:
             yield req(
-                "signed_steps", entry["x"], "particles", f":{entry['k']}", reading="figure", k=entry["k"]
+                "signed_steps",
+                entry["x"],
+                "particles",
+                f":{entry['k']}",
+                reading="figure",
+                k=entry["k"],
             )
         return
     yield req("step", exp["T"], "config")
@@ -124,7 +133,12 @@ def requests(name: str, group: dict[str, Any], test: dict[str, Any]) -> Iterator
         yield req("lifetime", detail["lifetime"], "int", tag, n=n, m=m)
         if "basinByDynamics" in detail:
             yield req("basin_by_dynamics", detail["basinByDynamics"], "ints", tag, n=n, m=m)
-        for cond, key in (("corrected", "basinCorrected"), ("printed", "basinPrinted")):
+        conds = (
+            ("corrected", "basinCorrected"),
+            ("printed", "basinPrinted"),
+            ("shifted", "basinShifted"),
+        )
+        for cond, key in conds:
             if key in detail:
                 yield req("basin", detail[key], "int", f"{tag}:{cond}", n=n, m=m, cond=cond)
     for n, m, weight in exp.get("weights", []):
@@ -270,7 +284,11 @@ class Adapter:
         if "error" in response:
             return ERROR, None, str(response["error"])[:200]
         if "result" not in response:
-            return GARBAGE, None, f"response has neither result, error nor unsupported: {line[:80]!r}"
+            return (
+                GARBAGE,
+                None,
+                f"response has neither result, error nor unsupported: {line[:80]!r}",
+            )
         return "ok", response["result"], ""
 
     def crashed(self) -> tuple[str, Any, str]:
@@ -354,7 +372,8 @@ def describe(outcome: Outcome) -> str:
     body = outcome.request.body
     what = body["id"].split(":", 1)[1]
     if outcome.status == WRONG:
-        return f"{what}: expected {json.dumps(outcome.request.expected)}, actual {json.dumps(outcome.actual)}"
+        want, got = json.dumps(outcome.request.expected), json.dumps(outcome.actual)
+        return f"{what}: expected {want}, actual {got}"
     return f"{what}: {outcome.status}: {outcome.message}"
 
 
@@ -384,7 +403,10 @@ def report_lines(results: list[CaseResult], not_run: list[Case], verbose: bool) 
         lines.append(f"{flag:26} {total:6} {row[PASS]:6} {row[FAIL]:6} {row[UNSUPPORTED]:11}")
     counts = {v: sum(r.verdict == v for r in results) for v in (PASS, FAIL, UNSUPPORTED)}
     requests = [o for r in results for o in r.outcomes]
-    statuses = {s: sum(o.status == s for o in requests) for s in (PASS, UNSUPPORTED, WRONG, ERROR, CRASH, TIMEOUT, GARBAGE)}
+    statuses = {
+        s: sum(o.status == s for o in requests)
+        for s in (PASS, UNSUPPORTED, WRONG, ERROR, CRASH, TIMEOUT, GARBAGE)
+    }
     lines.append("")
     lines.append(
         f"{len(results)} tests: {counts[PASS]} pass, {counts[FAIL]} fail, "
@@ -412,7 +434,11 @@ def report_json(results: list[CaseResult], not_run: list[Case]) -> dict[str, Any
                         "id": o.request.body["id"],
                         "status": o.status,
                         **(
-                            {"expected": o.request.expected, "actual": o.actual, "message": o.message}
+                            {
+                                "expected": o.request.expected,
+                                "actual": o.actual,
+                                "message": o.message,
+                            }
                             if o.status not in (PASS, UNSUPPORTED)
                             else {}
                         ),

@@ -13,10 +13,11 @@ from fractions import Fraction
 from math import ceil, floor
 from typing import Any
 
-from blank_traffic import spec
 from blank_traffic.spec import HOLE, Config, Particles
 from blank_traffic.spec.jams import at, lifetime_bound
 from blank_traffic.spec.model import particle_sites
+
+from blank_traffic import spec
 
 from .codec import decode_config, decode_particles
 

@@ -22,8 +22,9 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from blank_traffic import spec
 from blank_traffic.spec import HOLE, Config, ModelError, NotAdmissible, Particles
+
+from blank_traffic import spec
 
 from . import flags as F
 from .codec import encode_config, encode_particles, rational
@@ -52,19 +53,9 @@ SIGNED_PER_GROUP = 40
 
 
 def basin(x: Config, n: int, m: int, a: Fraction, cond: str) -> int | None:
-    """BA(x[n, m])'s first site k by Theorem 2.1, ``cond`` "printed" (eq:life-time-h),
-    (eq:life-cond) as printed, None for k = -infinity) or "corrected" (docs/ERRATA.md,
-    E7).  The spec's ``basin_by_theorem(..., cond=)`` when it has one, else the spec's
-    printed theorem and proofs.lifetimes.basin_corrected for the corrected one."""
-    try:
-        return spec.basin_by_theorem(x, n, m, a, cond=cond)  # type: ignore[call-arg]
-    except TypeError:
-        pass
-    if cond == "printed":
-        return spec.basin_by_theorem(x, n, m, a)
-    from blank_traffic.proofs.lifetimes import basin_corrected
-
-    return basin_corrected(x, n, m, a)
+    """BA(x[n, m])'s first site k by Theorem 2.1 under ``cond`` (spec.BASIN_CONDITIONS:
+    "printed", None for k = -infinity; "shifted"; "corrected", docs/ERRATA.md, E7)."""
+    return spec.basin_by_theorem(x, n, m, a, cond)
 
 
 # --- inputs -------------------------------------------------------------------------------
@@ -148,13 +139,14 @@ def jam_details(x: Config, a: Fraction, v: Fraction) -> list[dict[str, Any]]:
         if v >= 1:
             entry["basinByDynamics"] = list(spec.basin_by_dynamics(x, n, m, a, v))
         if theorem:
-            printed = basin(x, n, m, a, "printed")
             corrected = basin(x, n, m, a, "corrected")
             assert corrected is not None
             entry["basinCorrected"] = corrected
             entry["weightCorrected"] = spec.weight(x, corrected, m, a)
-            entry["basinPrinted"] = printed
-            entry["weightPrinted"] = spec.lifetime_by_theorem(x, n, m, a)
+            entry["basinPrinted"] = basin(x, n, m, a, "printed")
+            entry["weightPrinted"] = spec.lifetime_by_theorem(x, n, m, a, "printed")
+            entry["basinShifted"] = basin(x, n, m, a, "shifted")
+            entry["weightShifted"] = spec.lifetime_by_theorem(x, n, m, a, "shifted")
         out.append(entry)
     return out
 
@@ -237,7 +229,9 @@ def paper_examples() -> list[Example]:
     brackets, the first cells at site 0)."""
     half = "1/2"
     out = [
-        Example(row, half, "1", "ring", f"Section 1, the period-6 example, t = {t}", ("PaperExample",))
+        Example(
+            row, half, "1", "ring", f"Section 1, the period-6 example, t = {t}", ("PaperExample",)
+        )
         for t, row in enumerate(["01..1.", "a.1..0", "1..1.0", ".1..0a"])
     ]
     out.append(
@@ -251,16 +245,39 @@ def paper_examples() -> list[Example]:
         )
     )
     for t, row in enumerate(FIG2):
-        out.append(Example(row, half, "1", "signed", f"Fig. 2 (ex:model-dyn), row t = {t}", ("Fig2", "PaperExample")))
+        out.append(
+            Example(
+                row,
+                half,
+                "1",
+                "signed",
+                f"Fig. 2 (ex:model-dyn), row t = {t}",
+                ("Fig2", "PaperExample"),
+            )
+        )
     for t, row in enumerate(FIG2[2:], start=2):
         out.append(
-            Example(row, half, "1", "line", f"Fig. 2 (ex:model-dyn), row t = {t}, no negative velocity left", ("Fig2", "PaperExample"))
+            Example(
+                row,
+                half,
+                "1",
+                "line",
+                f"Fig. 2 (ex:model-dyn), row t = {t}, no negative velocity left",
+                ("Fig2", "PaperExample"),
+            )
         )
     for panel, rows in FIG4.items():
         for t, row in enumerate(rows):
             cells = row.replace("[", "").replace("]", "")
             out.append(
-                Example(cells, half, "1", "line", f"Fig. 4 (ex:BA-dyn), {panel} panel, t = {t}", ("Fig4", "PaperExample"))
+                Example(
+                    cells,
+                    half,
+                    "1",
+                    "line",
+                    f"Fig. 4 (ex:BA-dyn), {panel} panel, t = {t}",
+                    ("Fig4", "PaperExample"),
+                )
             )
     out.append(
         Example(
@@ -290,11 +307,27 @@ def errata_witnesses() -> list[Example]:
     return [
         Example(FIG2[1], "1/2", "1", "signed", "E1: Fig. 2, row 1 (-a at site 5)", ("Fig2",)),
         Example(FIG2[0], "1/2", "1", "signed", "E2, E3: Fig. 2, row 0", ("Fig2",)),
-        Example("0:0 1:-1/2", "1/2", "1", "signed", "E4: the literal floor puts two particles on one site"),
+        Example(
+            "0:0 1:-1/2",
+            "1/2",
+            "1",
+            "signed",
+            "E4: the literal floor puts two particles on one site",
+        ),
         Example("0:1 2:-1/2", "1/2", "1", "signed", "E4: signed-collision:literal counterexample"),
-        Example("0:0 4:-1", "1/2", "1", "signed", "E4: signed-adm-preservation:literal counterexample"),
-        Example("0:1 6:-1", "1/2", "1", "signed", "E4: without the minus sign of (e:adm-cor2), velocity 2 > v"),
-        Example("-1:-1 0:1", "1", "1", "signed", "mass-conservation:signed: the constant 2 is attained"),
+        Example(
+            "0:0 4:-1", "1/2", "1", "signed", "E4: signed-adm-preservation:literal counterexample"
+        ),
+        Example(
+            "0:1 6:-1",
+            "1/2",
+            "1",
+            "signed",
+            "E4: without the minus sign of (e:adm-cor2), velocity 2 > v",
+        ),
+        Example(
+            "-1:-1 0:1", "1", "1", "signed", "mass-conservation:signed: the constant 2 is attained"
+        ),
         Example(".1.a", "1/2", "1", "line", "E5: the footnote's .1.a -> ..01"),
         Example("0.0", "1", "1", "line", "E6: Theorem 2.1 at a = 1"),
         Example("0 . 0", "1", "1", "line", "E6: thm-2.1 counterexample"),
@@ -340,7 +373,11 @@ def build_tests() -> dict[str, dict[Key, list[dict[str, Any]]]]:
         group = files[name].setdefault((boundary, a, v), [])
         for old in group:
             if old["input"] == test["input"]:
-                old["comment"] = f"{old['comment']}; {comment}" if comment not in old["comment"] else old["comment"]
+                old["comment"] = (
+                    f"{old['comment']}; {comment}"
+                    if comment not in old["comment"]
+                    else old["comment"]
+                )
                 old["flags"] = sorted({*old["flags"], *given})
                 return
         acc, vmax = Fraction(a), Fraction(v)
@@ -351,9 +388,9 @@ def build_tests() -> dict[str, dict[Key, list[dict[str, Any]]]]:
         acc, vmax = Fraction(ex.a), Fraction(ex.v)
         x = example_config(ex)
         if ex.boundary == "signed":
-            test = signed_test(x, acc, vmax)  # type: ignore[arg-type]
+            test = signed_test(x, acc, vmax)
         else:
-            test = dynamics_test(x, acc, vmax, ex.boundary)  # type: ignore[arg-type]
+            test = dynamics_test(x, acc, vmax, ex.boundary)
         add(ex.boundary, rational(acc), rational(vmax), test, ex.comment, ex.flags)
 
     params = [(a, v) for a in A_VALUES for v in V_VALUES] + list(SLOW)
@@ -446,6 +483,8 @@ NOTES = {
         "a <= 1 (Theorem 2.1) basinCorrected k with tau = weightCorrected = W(x[k, m]) "
         "(E7) and basinPrinted k by (eq:life-time-h), (eq:life-cond) as printed, null for "
         "k = -infinity, weightPrinted its weight (the left tail x[min(n, 0), m] for null); "
+        "basinShifted, weightShifted the same with (eq:life-cond) shifted (E7, right for "
+        "1/2 <= a <= 1 only); "
         "weights [0, m, W(x[0, m])] (eq:weight-seg) at every particle site m."
     ),
     "signed.json": (
@@ -563,7 +602,12 @@ def schema() -> dict[str, Any]:
             "fundamentalDiagram": {"type": "array", "items": rat, "minItems": 1},
             "weights": {
                 "type": "array",
-                "items": {"type": "array", "items": {"type": "integer"}, "minItems": 3, "maxItems": 3},
+                "items": {
+                    "type": "array",
+                    "items": {"type": "integer"},
+                    "minItems": 3,
+                    "maxItems": 3,
+                },
             },
             "jamDetails": {
                 "type": "array",
@@ -579,6 +623,8 @@ def schema() -> dict[str, Any]:
                         "weightCorrected": {"type": "integer"},
                         "basinPrinted": site_or_null,
                         "weightPrinted": {"type": "integer"},
+                        "basinShifted": site_or_null,
+                        "weightShifted": {"type": "integer"},
                     },
                 },
             },
@@ -619,7 +665,15 @@ def schema() -> dict[str, Any]:
     def file_of(boundaries: list[str], x: dict[str, Any], expected: dict[str, Any]):
         return {
             "type": "object",
-            "required": ["model", "version", "generator", "schema", "numberOfTests", "flags", "testGroups"],
+            "required": [
+                "model",
+                "version",
+                "generator",
+                "schema",
+                "numberOfTests",
+                "flags",
+                "testGroups",
+            ],
             "properties": {
                 "model": {"type": "string"},
                 "version": {"type": "string"},
@@ -649,7 +703,7 @@ def schema() -> dict[str, Any]:
         "$schema": "https://json-schema.org/draft/2020-12/schema",
         "$id": "https://github.com/blank-traffic/blank-traffic/vectors/schema.json",
         "title": "blank-traffic conformance vectors",
-        "description": "ring.json and line.json match #/$defs/dynamics, signed.json #/$defs/signed.",
+        "description": "ring.json and line.json: #/$defs/dynamics; signed.json: #/$defs/signed.",
         "$defs": {
             "X": {"anyOf": [config, particles]},
             "dynamics": file_of(["ring", "line"], config, dyn_expected),

@@ -10,6 +10,7 @@ import sys
 from pathlib import Path
 
 import pytest
+
 from blank_traffic.cli import main
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -54,7 +55,7 @@ def test_c_implementation_passes_the_step_tests(capsys, tmp_path: Path) -> None:
 
 #: A fake adapter: answers step from the spec (light to import, so restarts are quick),
 #: says unsupported to the rest, and misbehaves on "jams".
-FAKE = '''
+FAKE = """
 import json, sys, time
 from blank_traffic import spec
 from blank_traffic.reference.codec import decode_config, encode_config
@@ -63,22 +64,31 @@ for line in sys.stdin:
     if req["op"] == "jams":
         {misbehave}
     if req["op"] == "step":
-        x = decode_config(req["x"])
-        out = {{"id": req["id"], "result": encode_config(spec.step(x, req["a"], req["v"], req["boundary"]))}}
+        x = spec.step(decode_config(req["x"]), req["a"], req["v"], req["boundary"])
+        out = {{"id": req["id"], "result": encode_config(x)}}
     else:
         out = {{"id": req["id"], "unsupported": True}}
     print(json.dumps(out), flush=True)
-'''
+"""
 
 MISBEHAVIOURS = {
-    "crash": ("print('about to crash', file=sys.stderr, flush=True); sys.exit(3)", "crash",
-              "exited with status 3 (about to crash)"),
+    "crash": (
+        "print('about to crash', file=sys.stderr, flush=True); sys.exit(3)",
+        "crash",
+        "exited with status 3 (about to crash)",
+    ),
     "hang": ("time.sleep(60)", "timeout", "no response within 0.5 s"),
     "garbage": ("print('hello, world', flush=True); continue", "garbage", "not a JSON response"),
-    "wrong-id": ("print(json.dumps({'id': 'x', 'result': []}), flush=True); continue", "garbage",
-                 "response without id"),
-    "wrong": ("print(json.dumps({'id': req['id'], 'result': [[0, 0]]}), flush=True); continue",
-              "wrong", "jams: expected"),
+    "wrong-id": (
+        "print(json.dumps({'id': 'x', 'result': []}), flush=True); continue",
+        "garbage",
+        "response without id",
+    ),
+    "wrong": (
+        "print(json.dumps({'id': req['id'], 'result': [[0, 0]]}), flush=True); continue",
+        "wrong",
+        "jams: expected",
+    ),
 }
 
 
@@ -91,8 +101,16 @@ def test_a_misbehaving_adapter_is_reported_and_the_run_goes_on(
     fake.write_text(FAKE.format(adapters=str(ADAPTERS), misbehave=action))
     report = tmp_path / "report.json"
     code, out, _ = conformance(
-        capsys, "--only", "Fig4", "--timeout", "0.5", "--report", str(report), "--",
-        sys.executable, str(fake),
+        capsys,
+        "--only",
+        "Fig4",
+        "--timeout",
+        "0.5",
+        "--report",
+        str(report),
+        "--",
+        sys.executable,
+        str(fake),
     )
     assert code == 1
     tests = json.loads(report.read_text())["tests"]

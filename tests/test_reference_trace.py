@@ -7,11 +7,12 @@ import json
 from pathlib import Path
 
 import pytest
-from blank_traffic import spec
-from blank_traffic.cli import main
 from blank_traffic.reference import flags as F
 from blank_traffic.reference import trace
 from blank_traffic.reference.vectors import schema
+
+from blank_traffic import spec
+from blank_traffic.cli import main
 
 ROOT = Path(__file__).resolve().parent.parent
 PAPER = "blank-2005-hysteresis.tex"
@@ -78,10 +79,15 @@ def test_every_uncovered_label_says_why(table: list[trace.Row]) -> None:
 
 
 def test_every_name_in_the_table_exists(table: list[trace.Row]) -> None:
-    manifest = {c["id"] for c in json.loads((ROOT / "proofs" / "manifest.json").read_text())["checks"]}
+    manifest = {
+        c["id"] for c in json.loads((ROOT / "proofs" / "manifest.json").read_text())["checks"]
+    }
     errata = (ROOT / "docs" / "ERRATA.md").read_text()
-    fields = set(schema()["$defs"]["dynamics"]["properties"]["testGroups"]["items"]["properties"]
-                 ["tests"]["items"]["properties"]["expected"]["properties"])
+    fields = set(
+        schema()["$defs"]["dynamics"]["properties"]["testGroups"]["items"]["properties"]["tests"][
+            "items"
+        ]["properties"]["expected"]["properties"]
+    )
     fields |= {"literal", "figure"}
     tests: dict[str, set[str]] = {}
     for row in table:

@@ -11,10 +11,11 @@ from pathlib import Path
 
 import jsonschema
 import pytest
-from blank_traffic import spec
 from blank_traffic.reference import flags as F
 from blank_traffic.reference import vectors as V
 from blank_traffic.reference.codec import decode_config, encode_config
+
+from blank_traffic import spec
 
 ROOT = Path(__file__).resolve().parent.parent
 VECTORS = ROOT / "vectors"
