@@ -42,8 +42,13 @@ def cmd_generate(args: argparse.Namespace) -> int:
 def cmd_trace(args: argparse.Namespace) -> int:
     from blank_traffic.output import check_writable, write_text
 
-    from .trace import render
+    from .trace import ROOT, render
 
+    if not (ROOT / "docs" / "ERRATA.md").is_file():
+        raise ModelError(
+            "vectors trace reads the repository (docs/, tests/); run it in a checkout, "
+            f"not from an installed package ({ROOT})"
+        )
     check_writable(args.out, "--out")
     write_text(args.out, render())
     print(args.out)
@@ -61,7 +66,10 @@ def register_conformance(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--only", default=None, metavar="FLAG", help="run only tests with FLAG")
     parser.add_argument(
-        "--timeout", type=float, default=10.0, help="seconds per request before a restart"
+        "--timeout",
+        type=float,
+        default=10.0,
+        help="seconds to wait for each response before a restart (default 10)",
     )
     parser.add_argument(
         "--startup-timeout",
