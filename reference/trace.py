@@ -28,6 +28,12 @@ PACKAGES = ("spec", "impl", "proofs", "reference", "blank_traffic", "search", "e
 
 LABEL_RE = re.compile(r"(?<![\w/.])((?:e|eq|ineq|l|t|f|ex|s):[A-Za-z0-9]+(?:-+[A-Za-z0-9]+)*)")
 NAMED_RE = re.compile(r"\b(Theorem|Lemma|Corollary|Fig\.|Figure|Section) ?~?(\d+(?:\.\d+)?)\b")
+#: A printed name with its label in parentheses, "Lemma 2.2 (l:vel-lim)": both must agree.
+PAIR_RE = re.compile(
+    r"\b(Theorem|Lemma|Corollary|Fig\.|Figure) ?(\d+(?:\.\d+)?) \(("
+    + LABEL_RE.pattern[len(r"(?<![\w/.])(") : -1]
+    + r"|av-speed-den)\)"
+)
 
 #: The vector fields and the labels they exercise (file, field as in vectors/schema.json).
 VECTOR_FIELDS: dict[tuple[str, str], tuple[str, ...]] = {
@@ -60,7 +66,9 @@ VECTOR_FIELDS: dict[tuple[str, str], tuple[str, ...]] = {
     ("line.json", "flag Fig4"): ("ex:BA-dyn",),
 }
 
-#: Why a label has no check, vector or test (a test fails when a reason goes stale).
+#: Why a label has no check, vector or test; shown only while nothing covers it (the claims
+#: column depends on whether blank_traffic.search is in the build, so a reason for a label
+#: the claims cover is not an error).
 NOT_COVERED = {
     "s:setup": "a section heading; its statements are traced by their own labels",
     "s:stability": "a section heading; its statements are traced by their own labels",
@@ -192,9 +200,21 @@ def labels_document(tex: str) -> dict[str, Any]:
 def citations(text: str, labels: list[Label]) -> tuple[set[str], set[str]]:
     """(labels cited in ``text``, citations that name no label of the paper)."""
     by_name = {lab.name: lab.label for lab in labels}
+    name_of = {lab.label: lab.name for lab in labels}
     known = {lab.label for lab in labels}
     found: set[str] = set()
     unknown: set[str] = set()
+    for match in PAIR_RE.finditer(text):
+        word = "Fig." if match.group(1) in ("Fig.", "Figure") else match.group(1)
+        name, label = f"{word} {match.group(2)}", match.group(3)
+        if label in known and name_of[label] != name:
+            unknown.add(f"{name} ({label}): the paper numbers it {name_of[label]}")
+        # the label decides; the name is not read again below
+        text = (
+            text[: match.start()]
+            + " " * (match.start(3) - 1 - match.start())
+            + text[match.start(3) - 1 :]
+        )
     for match in LABEL_RE.finditer(text):
         (found if match.group(1) in known else unknown).add(match.group(1))
     for match in NAMED_RE.finditer(text):
@@ -261,6 +281,21 @@ def unknown_docstring_citations(labels: list[Label]) -> dict[str, set[str]]:
                 bad = citations(doc, labels)[1]
                 if bad:
                     out[f"{path.relative_to(ROOT)}:{qualname}"] = bad
+    return out
+
+
+def registry_problems(labels: list[Label]) -> dict[str, set[str]]:
+    """Citations in the claims' labels (when the registry is importable) that name no
+    label of the paper, or pair a printed name with another label."""
+    try:
+        from blank_traffic.search.registry import CLAIMS
+    except Exception:  # another helper's package: absent or broken is "not importable"
+        return {}
+    out: dict[str, set[str]] = {}
+    for claim in CLAIMS:
+        bad = citations(str(getattr(claim, "label", "")), labels)[1]
+        if bad:
+            out[str(getattr(claim, "id", "?"))] = bad
     return out
 
 

@@ -532,6 +532,7 @@ def write(out_dir: str | Path) -> list[Path]:
     paths = []
     for name, text in generate().items():
         write_text(folder / name, text)
+        (folder / name).chmod(0o644)  # data for everyone (the atomic temp file is 0600)
         paths.append(folder / name)
     return paths
 

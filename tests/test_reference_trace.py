@@ -66,15 +66,25 @@ def test_no_docstring_cites_a_label_the_paper_does_not_have() -> None:
     assert trace.unknown_docstring_citations(labels) == {}
     found, unknown = trace.citations("(e:maps), Theorem 9.9 and (e:no-such) Fig. 4", labels)
     assert found == {"e:maps", "ex:BA-dyn"} and unknown == {"Theorem 9.9", "e:no-such"}
+    found, unknown = trace.citations(
+        "Lemma 3.5 (l:nec-in-many-jams), Lemma 2.2 (l:vel-lim)", labels
+    )
+    assert found == {"l:nec-in-many-jams", "l:vel-lim"}  # the label decides
+    assert unknown == {"Lemma 3.5 (l:nec-in-many-jams): the paper numbers it Lemma 3.6"}
+
+
+def test_claims_cite_labels_the_paper_has() -> None:
+    """The claims of blank_traffic.search.registry, when it is in the build (the corollary
+    after Lemma 3.4 is Corollary 3.5: it shares the lemmas' counter)."""
+    _, labels = trace.load_labels()
+    assert trace.registry_problems(labels) == {}
 
 
 def test_every_uncovered_label_says_why(table: list[trace.Row]) -> None:
     labels = {row.label.label for row in table}
     assert set(trace.NOT_COVERED) <= labels
     for row in table:
-        if row.covered:
-            assert row.label.label not in trace.NOT_COVERED, f"{row.label.label}: stale reason"
-        else:
+        if not row.covered:
             assert row.label.label in trace.NOT_COVERED, f"{row.label.label}: no reason"
 
 
