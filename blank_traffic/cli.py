@@ -21,6 +21,7 @@ from blank_traffic import __version__, diagram
 from blank_traffic.output import PAPER, atomic_path, check_writable, provenance, set_command
 from blank_traffic.progress import Progress
 from blank_traffic.proofs.cli import register as register_prove
+from blank_traffic.reference.cli import register_conformance, register_vectors
 from blank_traffic.spec import (
     Config,
     ModelError,
@@ -746,6 +747,8 @@ EXTENSIONS: list[tuple[str, Callable[[argparse.ArgumentParser], None]]] = [
     ("simulate", register_simulate),
     ("examples", register_examples),
     ("prove", register_prove),
+    ("vectors", register_vectors),
+    ("conformance", register_conformance),
 ]
 
 
