@@ -592,6 +592,29 @@ class HelpFormatter(argparse.RawDescriptionHelpFormatter):
     def __init__(self, prog: str) -> None:
         super().__init__(prog, width=100, max_help_position=32)
 
+    def add_argument(self, action: argparse.Action) -> None:
+        super().add_argument(action)
+        # argparse measures subcommand names one indentation short of where it prints them
+        if isinstance(action, argparse._SubParsersAction):
+            for choice in action._get_subactions():
+                size = len(self._format_action_invocation(choice)) + self._current_indent + 4
+                self._action_max_length = max(self._action_max_length, size)
+
+    def _fill_text(self, text: str, width: int, indent: str) -> str:
+        # lines as written; a line longer than the page is wrapped at its own indentation
+        out = []
+        for line in text.splitlines():
+            lead = line[: len(line) - len(line.lstrip())]
+            out += textwrap.wrap(
+                line,
+                width,
+                initial_indent=indent,
+                subsequent_indent=indent + lead,
+                break_on_hyphens=False,
+                drop_whitespace=True,
+            ) or [indent]
+        return "\n".join(out)
+
     def _split_lines(self, text: str, width: int) -> list[str]:
         # never inside a label such as (e:dyn-adm1) or a quoted configuration
         return textwrap.wrap(" ".join(text.split()), width, break_on_hyphens=False)

@@ -67,6 +67,7 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[str]:
         prefix=f".{target.name}.", suffix=target.suffix, dir=target.parent or Path(".")
     )
     os.close(fd)
+    os.chmod(temp, _mode_for(target))
     try:
         yield temp
         os.replace(temp, target)
@@ -74,6 +75,16 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[str]:
         if os.path.exists(temp):
             os.unlink(temp)
         raise
+
+
+def _mode_for(target: Path) -> int:
+    """The mode a new file gets from the umask (mkstemp's 0600 would hide outputs), or the
+    mode of the file being replaced."""
+    if target.exists():
+        return target.stat().st_mode & 0o777
+    umask = os.umask(0)
+    os.umask(umask)
+    return 0o666 & ~umask
 
 
 def write_text(path: str | os.PathLike[str], text: str) -> None:

@@ -66,8 +66,8 @@ def test_top_level_lists_each_subcommand_on_one_line_and_three_examples(
     for name, child in subparsers(PARSER).items():
         if " " in name:
             continue
-        line = f"    {name.ljust(8)}  {summary_line(child.description)}"
-        assert line in text.splitlines(), line
+        line = re.compile(rf"^    {name} +{re.escape(summary_line(child.description))}$", re.M)
+        assert line.search(text), (name, summary_line(child.description))
         assert summary_line(child.description)
     examples = text[text.index("examples:") :]
     commands = re.findall(r"^  (blank-traffic .+)$", examples, re.M)
@@ -106,7 +106,8 @@ def test_version_prints_the_version_and_the_paper(capsys: pytest.CaptureFixture[
     assert main(["--version"]) == 0
     out = capsys.readouterr().out
     assert out.splitlines()[0] == f"blank-traffic {__version__}"
-    assert PAPER in out and "arXiv:math/0408240" in out
+    assert " ".join(PAPER.split()) in " ".join(out.split()) and "arXiv:math/0408240" in out
+    assert max(len(line) for line in out.splitlines()) <= 100
 
 
 def test_plain_removes_markup() -> None:

@@ -28,6 +28,15 @@ def test_write_json_replaces_whole_file(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out.json"]
 
 
+def test_written_file_gets_umask_mode(tmp_path):
+    old = os.umask(0o022)
+    try:
+        write_text(tmp_path / "new.txt", "x")
+    finally:
+        os.umask(old)
+    assert (tmp_path / "new.txt").stat().st_mode & 0o777 == 0o644
+
+
 def test_failed_write_leaves_old_file_and_no_temp(tmp_path):
     path = tmp_path / "out.json"
     write_text(path, "old\n")
