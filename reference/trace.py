@@ -1,4 +1,4 @@
-"""docs/TRACEABILITY.md: one row per label of the paper (``labels.json``), naming what
+"""docs/TRACEABILITY.md: one row per label of the paper (reference/labels.json), naming what
 covers it, found in the code (``blank-traffic vectors trace``).
 
 Coverage is read, never written by hand: spec functions whose docstrings cite the label,
@@ -300,7 +300,7 @@ def registry_problems(labels: list[Label]) -> dict[str, set[str]]:
 
 
 def test_functions(labels: list[Label]) -> dict[str, set[str]]:
-    """label -> tests (``tests/file.py::name``) whose source cites it."""
+    """label -> tests (``tests/<file>.py::name``) whose source cites it."""
     out: dict[str, set[str]] = {}
     for path in python_files("tests"):
         if path.name == "test_reference_trace.py":  # it names labels as data, not as checks
@@ -354,7 +354,7 @@ def vector_fields(labels: list[Label]) -> dict[str, set[str]]:
         if n == 0:
             continue
         for label in cited:
-            out.setdefault(label, set()).add(f"{name} {fieldname} ({n})")
+            out.setdefault(label, set()).add(f"vectors/{name} {fieldname} ({n})")
     return out
 
 

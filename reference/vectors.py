@@ -1,10 +1,10 @@
 """Conformance vectors generated from the spec alone (``blank-traffic vectors generate``).
 
 Three files, each a header and tests grouped by (boundary, a, v) in the manner of
-C2SP/wycheproof: ``ring.json`` and ``line.json`` (the dynamics T of (e:maps), jams
+C2SP/wycheproof: vectors/ring.json and vectors/line.json (the dynamics T of (e:maps), jams
 (e:jam-def1)-(e:jam-def2), life-times (e:life-def) and basins (Theorem 2.1) on the line,
-the exact time-average velocity on rings) and ``signed.json`` (the signed rules
-(e:dyn-adm1)-(e:adm-cor2) under both readings of docs/ERRATA.md).  ``schema.json`` is
+the exact time-average velocity on rings) and vectors/signed.json (the signed rules
+(e:dyn-adm1)-(e:adm-cor2) under both readings of docs/ERRATA.md).  vectors/schema.json is
 their JSON Schema.  Inputs come from ``random.Random(1234)`` and the edge sizes 0, 1, 2,
 3, 5, 10, 33 (as ethereum/consensus-specs does), plus every example of the paper and
 every witness of docs/ERRATA.md.  Flags are computed from each test by the predicates of

@@ -15,8 +15,8 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 EXTENSIONS = "md|json|py|toml|cff|tex|txt|yml|yaml|sh|cfg|ini"
 #: A path-like token: segments of letters, digits, '_', '.', '-' joined by '/', ending in a
-#: known extension; not part of a URL or an absolute path.
-PATH = re.compile(rf"(?<![\w/.:-])((?:[\w.-]+/)*[\w-][\w.-]*\.(?:{EXTENSIONS}))(?![\w/-])")
+#: known extension; not part of a URL, an absolute path or an id such as ring.json#1.
+PATH = re.compile(rf"(?<![\w/.:-])((?:[\w.-]+/)*[\w-][\w.-]*\.(?:{EXTENSIONS}))(?![\w/#-])")
 
 
 def tracked_files() -> list[Path]:
