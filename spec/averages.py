@@ -9,7 +9,7 @@ from math import floor, gcd
 
 from .errors import ClaimViolation, ModelError
 from .jams import count_particles, w
-from .limits import MAX_WORK, check_memory
+from .limits import MAX_MEMORY, MAX_WORK, check_memory
 from .model import (
     as_config,
     check_admissible,
@@ -87,8 +87,9 @@ def time_average_velocity(
     stood; after K = N / gcd(N, r) periods every particle has covered K r L / N sites.
 
     Every visited state is kept until one repeats, at most ``max_steps`` of them (default
-    ``limits.MAX_WORK // L``; the transient grows like L / a, so a tiny a needs more);
-    a ModelError says so when the orbit has not repeated by then.  Keeping them must fit in
+    ``limits.MAX_WORK // L``, and no more than ``limits.MAX_MEMORY`` holds; the transient
+    grows like L / a, so a tiny a needs more); a ModelError says so when the orbit has not
+    repeated by then.  With an explicit ``max_steps`` keeping them must fit in
     ``max_memory`` bytes (default ``limits.MAX_MEMORY``), checked before the first step.
     """
     acc, vmax = positive(a, "a"), positive(v, "v")
@@ -96,11 +97,14 @@ def time_average_velocity(
     count = len(particle_sites(state))
     if count == 0:
         raise ModelError("the ring has no particles; the time average velocity needs one")
-    default = max(1, MAX_WORK // len(state))
-    cap = default if max_steps is None else whole(max_steps, "max_steps", least=1)
-    check_memory(
-        cap * (state_bytes(state) + 100), f"time_average_velocity: {cap} states", max_memory
-    )
+    per_state = state_bytes(state) + 100  # the tuple and its dict entry
+    if max_steps is None:  # by default the cap also keeps the table within MAX_MEMORY
+        default = max(1, min(MAX_WORK // len(state), MAX_MEMORY // per_state))
+        cap = default
+    else:
+        default = max(1, MAX_WORK // len(state))
+        cap = whole(max_steps, "max_steps", least=1)
+        check_memory(cap * per_state, f"time_average_velocity: {cap} states", max_memory)
     seen: dict[Config, int] = {}
     t = 0
     while state not in seen:

@@ -27,7 +27,7 @@ def machine_memory() -> int | None:
 MAX_MEMORY = (machine_memory() or 16 * 2**30) // 4
 
 #: Site updates (sites times steps) a spec search may spend unless lifted (``max_steps=``).
-MAX_WORK = 10**7
+MAX_WORK = 10**6
 
 
 def size_text(n_bytes: int) -> str:
