@@ -65,7 +65,7 @@ Each subcommand explains itself: blank-traffic SUBCOMMAND --help.
 Exit status: 0 done, 1 a check or a run found a failure, 2 bad input, 130 interrupted."""
 
 SIMULATE_DESCRIPTION = """\
-Print the space-time diagram of a configuration, one row a time step (Fig. 2).
+Print the space-time diagram of a configuration (Fig. 2): one row a time step.
 
 Notation (Section 1, Fig. 2): '.' is a hole, a particle is written by its velocity:
 '0', '1', '2' ... integers, 'a' the acceleration, other rationals as '3/4'; '-1' and '-a'
@@ -592,6 +592,19 @@ class HelpFormatter(argparse.RawDescriptionHelpFormatter):
     def __init__(self, prog: str) -> None:
         super().__init__(prog, width=100, max_help_position=32)
 
+    def _fill_text(self, text: str, width: int, indent: str) -> str:
+        # hand-set lines (tables, examples) stay as written; a longer line is wrapped
+        out = []
+        for line in text.splitlines():
+            if len(indent + line) <= width:
+                out.append(indent + line)
+                continue
+            lead = indent + line[: len(line) - len(line.lstrip())]
+            out += textwrap.wrap(
+                line, width, initial_indent=lead, subsequent_indent=lead, break_on_hyphens=False
+            )
+        return "\n".join(out)
+
     def _split_lines(self, text: str, width: int) -> list[str]:
         # never inside a label such as (e:dyn-adm1) or a quoted configuration
         return textwrap.wrap(" ".join(text.split()), width, break_on_hyphens=False)
@@ -757,7 +770,8 @@ def summary_line(description: str | None, width: int = 76) -> str:
     (after a leading usage line in quotes), cut at a word to ``width`` columns."""
     text = " ".join(plain(description or "").split())
     text = re.sub(r"^'blank-traffic [^']*':?\s*", "", text)
-    first = re.split(r"(?<=[.;:])\s", text, maxsplit=1)[0].rstrip(".;:")
+    first = re.split(r"(?<!Fig\.)(?<!Sec\.)(?<!Eq\.)(?<=[.;:])\s", text, maxsplit=1)[0]
+    first = first.rstrip(".;:")
     if len(first) <= width:
         return first
     return first[: first.rfind(" ", 0, width - 4)].rstrip(",;:") + " ..."
@@ -768,7 +782,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--version",
         action="version",
-        version=f"blank-traffic {__version__}\nthe reference implementation of {PAPER}",
+        version=f"blank-traffic {__version__}\nthe reference implementation of\n"
+        + PAPER.replace('", ', '",\n', 1),
         help="print the version and the paper it implements",
     )
     sub = parser.add_subparsers(

@@ -66,9 +66,9 @@ def test_top_level_lists_each_subcommand_on_one_line_and_three_examples(
     for name, child in subparsers(PARSER).items():
         if " " in name:
             continue
-        line = f"    {name.ljust(8)}  {summary_line(child.description)}"
-        assert line in text.splitlines(), line
-        assert summary_line(child.description)
+        summary = summary_line(child.description)
+        assert summary, f"{name}: no summary line"
+        assert re.search(rf"^    {name}\s+{re.escape(summary)}$", text, re.M), name
     examples = text[text.index("examples:") :]
     commands = re.findall(r"^  (blank-traffic .+)$", examples, re.M)
     assert len(commands) >= 3
@@ -106,7 +106,7 @@ def test_version_prints_the_version_and_the_paper(capsys: pytest.CaptureFixture[
     assert main(["--version"]) == 0
     out = capsys.readouterr().out
     assert out.splitlines()[0] == f"blank-traffic {__version__}"
-    assert PAPER in out and "arXiv:math/0408240" in out
+    assert PAPER in " ".join(out.split()) and "arXiv:math/0408240" in out
 
 
 def test_plain_removes_markup() -> None:
