@@ -592,17 +592,27 @@ class HelpFormatter(argparse.RawDescriptionHelpFormatter):
     def __init__(self, prog: str) -> None:
         super().__init__(prog, width=100, max_help_position=32)
 
+    def add_argument(self, action: argparse.Action) -> None:
+        super().add_argument(action)
+        # argparse measures subcommand names one indentation short of where it prints them
+        if isinstance(action, argparse._SubParsersAction):
+            for choice in action._get_subactions():
+                size = len(self._format_action_invocation(choice)) + self._current_indent + 4
+                self._action_max_length = max(self._action_max_length, size)
+
     def _fill_text(self, text: str, width: int, indent: str) -> str:
-        # hand-set lines (tables, examples) stay as written; a longer line is wrapped
+        # lines as written; a line longer than the page is wrapped at its own indentation
         out = []
         for line in text.splitlines():
-            if len(indent + line) <= width:
-                out.append(indent + line)
-                continue
-            lead = indent + line[: len(line) - len(line.lstrip())]
+            lead = line[: len(line) - len(line.lstrip())]
             out += textwrap.wrap(
-                line, width, initial_indent=lead, subsequent_indent=lead, break_on_hyphens=False
-            )
+                line,
+                width,
+                initial_indent=indent,
+                subsequent_indent=indent + lead,
+                break_on_hyphens=False,
+                drop_whitespace=True,
+            ) or [indent]
         return "\n".join(out)
 
     def _split_lines(self, text: str, width: int) -> list[str]:
