@@ -65,7 +65,7 @@ Each subcommand explains itself: blank-traffic SUBCOMMAND --help.
 Exit status: 0 done, 1 a check or a run found a failure, 2 bad input, 130 interrupted."""
 
 SIMULATE_DESCRIPTION = """\
-Print the space-time diagram of a configuration, one row a time step (Fig. 2).
+Print the space-time diagram of a configuration (Fig. 2): one row a time step.
 
 Notation (Section 1, Fig. 2): '.' is a hole, a particle is written by its velocity:
 '0', '1', '2' ... integers, 'a' the acceleration, other rationals as '3/4'; '-1' and '-a'
@@ -780,7 +780,8 @@ def summary_line(description: str | None, width: int = 76) -> str:
     (after a leading usage line in quotes), cut at a word to ``width`` columns."""
     text = " ".join(plain(description or "").split())
     text = re.sub(r"^'blank-traffic [^']*':?\s*", "", text)
-    first = re.split(r"(?<=[.;:])\s", text, maxsplit=1)[0].rstrip(".;:")
+    first = re.split(r"(?<!Fig\.)(?<!Sec\.)(?<!Eq\.)(?<=[.;:])\s", text, maxsplit=1)[0]
+    first = first.rstrip(".;:")
     if len(first) <= width:
         return first
     return first[: first.rfind(" ", 0, width - 4)].rstrip(",;:") + " ..."
@@ -791,7 +792,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--version",
         action="version",
-        version=f"blank-traffic {__version__}\nthe reference implementation of {PAPER}",
+        version=f"blank-traffic {__version__}\nthe reference implementation of\n"
+        + PAPER.replace('", ', '",\n', 1),
         help="print the version and the paper it implements",
     )
     sub = parser.add_subparsers(
