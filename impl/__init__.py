@@ -18,9 +18,11 @@ most [v] per step (positions stay unwrapped so that ``travel`` is a difference).
 compiled kernels compute [x / q] as (x m) >> k, exact for 0 <= x <= v q; when m v q
 would leave int64 they divide instead.
 
-``Ring.time_average_velocity`` uses Brent's cycle detection on the configuration (two
-states in memory; one comparison per step that usually stops at the first particle), so
-rings of 10^5 sites take seconds, not a table of every visited state.
+``Ring.time_average_velocity`` uses Brent's cycle detection on the configuration up to
+rotation of the ring (two states in memory; a rotation-invariant fingerprint per step,
+an exact cyclic match only when it agrees), so rings of 10^5 sites take about their
+transient, not a table of every visited state, nor the L steps a free flow needs to
+repeat exactly.
 """
 
 from .api import run, state, step, time_average_velocity

@@ -64,53 +64,112 @@ def run(pos, vel, length, ring, p, q, vq, m, k, steps, moved, jams):
             moved[t], jams[t] = stats(pos, vel, length, ring, q)
 
 
+@njit(cache=True, inline="always")
+def mix(z):
+    """A 64-bit mixer (splitmix64's finaliser; int64 arithmetic wraps)."""
+    z = (z ^ (z >> 31)) * -4658895280553007687
+    z = (z ^ (z >> 29)) * -7723592293110705685
+    return z ^ (z >> 32)
+
+
 @njit(cache=True)
-def same_ring(pa, va, pb, vb, length):
-    """Whether two particle arrays of one ring are the same configuration (early exit)."""
-    n = pa.shape[0]
-    target = pb[0] + (pa[0] - pb[0]) % length
-    j = np.searchsorted(pb, target)
-    if j == n or pb[j] != target:
-        return False
-    shift = pa[0] - pb[j]
+def ring_codes(pos, vel, length, vq, codes):
+    """codes[i] = (gap ahead of particle i) (vq + 1) + velocity: the configuration read
+    from particle i on, up to rotation; returns a fingerprint of the cyclic sequence
+    (the sum of a hash of every window of three consecutive codes: the same for every
+    rotation of the ring, so equal fingerprints are necessary for a match, not enough)."""
+    n = pos.shape[0]
+    for i in range(n - 1):
+        codes[i] = (pos[i + 1] - pos[i]) * (vq + 1) + vel[i]
+    codes[n - 1] = (pos[0] + length - pos[n - 1]) * (vq + 1) + vel[n - 1]
+    total = 0
+    h0 = mix(codes[0] * 3 + 1)
+    h1 = mix(codes[1 % n] * 3 + 1)
+    a = h0
+    b = h1
     for i in range(n):
-        r = i + j
-        wrap = 0
-        if r >= n:
-            r -= n
-            wrap = length
-        if va[i] != vb[r] or pa[i] - pb[r] - wrap != shift:
-            return False
-    return True
+        c = mix(codes[(i + 2) % n] * 3 + 1) if i + 2 < n else (h0 if i + 2 == n else h1)
+        total += mix(a * 31 + b * 1000003 + c)
+        a = b
+        b = c
+    return total
+
+
+@njit(cache=True)
+def prefix_function(codes, fail):
+    """Knuth-Morris-Pratt failure function of ``codes``, into ``fail``."""
+    n = codes.shape[0]
+    fail[0] = 0
+    j = 0
+    for i in range(1, n):
+        while j > 0 and codes[i] != codes[j]:
+            j = fail[j - 1]
+        if codes[i] == codes[j]:
+            j += 1
+        fail[i] = j
+
+
+@njit(cache=True)
+def rotation_of(pattern, fail, text):
+    """The index r with text[r:] + text[:r] == pattern (both cyclic sequences of one
+    length), or -1: pattern searched in text read twice (Knuth-Morris-Pratt)."""
+    n = pattern.shape[0]
+    j = 0
+    for i in range(2 * n - 1):
+        c = text[i] if i < n else text[i - n]
+        while j > 0 and c != pattern[j]:
+            j = fail[j - 1]
+        if c == pattern[j]:
+            j += 1
+        if j == n:
+            return i - n + 1
+    return -1
 
 
 @njit(cache=True)
 def ring_period(pos, vel, length, p, q, vq, m, k, max_steps):
-    """Brent's cycle detection; see ``_numpy.ring_period``."""
+    """Brent's cycle detection on configurations up to rotation; see
+    ``_numpy.ring_period``."""
     none = np.empty(0, np.int64)
+    n = pos.shape[0]
     tp = pos.copy()
     tv = vel.copy()
     hp = pos.copy()
     hv = vel.copy()
+    tcodes = np.empty(n, np.int64)
+    hcodes = np.empty(n, np.int64)
+    fail = np.empty(n, np.int64)
+    tf = ring_codes(tp, tv, length, vq, tcodes)
+    prefix_function(tcodes, fail)
     run(hp, hv, length, True, p, q, vq, m, k, 1, none, none)
+    hf = ring_codes(hp, hv, length, vq, hcodes)
     power = 1
     lam = 1
     done = 1
-    while not same_ring(tp, tv, hp, hv, length):
+    while True:
+        if hf == tf:
+            r = rotation_of(tcodes, fail, hcodes)
+            if r >= 0:
+                break
         if done >= max_steps:
-            return -1, 0
+            return -1, 0, 0
         if power == lam:
             tp[:] = hp
             tv[:] = hv
+            tcodes[:] = hcodes
+            tf = hf
+            prefix_function(tcodes, fail)
             power *= 2
             lam = 0
         run(hp, hv, length, True, p, q, vq, m, k, 1, none, none)
+        hf = ring_codes(hp, hv, length, vq, hcodes)
         lam += 1
         done += 1
     total = 0
-    for i in range(pos.shape[0]):
+    for i in range(n):
         total += hp[i] - tp[i]
-    return lam, total
+    shift = (hp[r] - tp[0]) % length
+    return lam, total, shift
 
 
 @njit(cache=True)

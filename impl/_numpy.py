@@ -73,19 +73,38 @@ def run(
             moved[t], jams[t] = stats(pos, vel, length, ring, q)
 
 
-def same_ring(pa: IntArray, va: IntArray, pb: IntArray, vb: IntArray, length: int) -> bool:
-    """Whether two particle arrays of one ring are the same configuration: the same sites
-    mod ``length`` carry the same velocities (particle labels may be rotated)."""
-    n = len(pa)
-    target = pb[0] + (pa[0] - pb[0]) % length
-    j = int(np.searchsorted(pb, target))
-    if j == n or pb[j] != target:
-        return False
-    rotated = np.concatenate((pb[j:], pb[:j] + length))
-    shift = pa[0] - pb[j]
-    return bool(np.array_equal(pa - rotated, np.full(n, shift))) and bool(
-        np.array_equal(va, np.concatenate((vb[j:], vb[:j])))
-    )
+def ring_codes(pos: IntArray, vel: IntArray, length: int, vq: int) -> IntArray:
+    """codes[i] = (gap ahead of particle i) (vq + 1) + velocity: the configuration read
+    from particle i on; two states are the same configuration up to rotation of the ring
+    exactly when their code sequences are cyclic shifts of each other."""
+    gaps = np.empty_like(pos)
+    gaps[:-1] = pos[1:] - pos[:-1]
+    gaps[-1] = pos[0] + length - pos[-1]
+    return gaps * (vq + 1) + vel
+
+
+def fingerprint(codes: IntArray) -> int:
+    """The same for every cyclic shift of ``codes`` (a sum over all windows of three
+    consecutive codes of a hash of the window): necessary for a rotation, not enough."""
+    with np.errstate(over="ignore"):
+        h = codes.astype(np.uint64) * np.uint64(0x9E3779B97F4A7C15) + np.uint64(1)
+        h ^= h >> np.uint64(29)
+        h *= np.uint64(0xBF58476D1CE4E5B9)
+        window = h * np.uint64(31) + np.roll(h, -1) * np.uint64(1000003) + np.roll(h, -2)
+        window ^= window >> np.uint64(32)
+        window *= np.uint64(0x94D049BB133111EB)
+        return int(window.sum(dtype=np.uint64))
+
+
+def rotation_of(pattern: IntArray, text: IntArray) -> int:
+    """The index r with text[r:] + text[:r] == pattern, or -1 (a byte search of the
+    pattern in the text read twice, at whole entries only)."""
+    needle = pattern.tobytes()
+    hay = np.concatenate((text, text[:-1])).tobytes()
+    at = hay.find(needle)
+    while at >= 0 and at % pattern.itemsize:
+        at = hay.find(needle, at + 1)
+    return at // pattern.itemsize if at >= 0 else -1
 
 
 def ring_period(
@@ -98,27 +117,44 @@ def ring_period(
     m: int,
     k: int,
     max_steps: int,
-) -> tuple[int, int]:
-    """Brent's cycle detection on the orbit of a ring: (p, r L), the least period of the
-    eventually periodic orbit and the total distance the particles cover over one period
-    on it; (-1, 0) when no repetition shows within ``max_steps`` steps.  Keeps two states.
+) -> tuple[int, int, int]:
+    """Brent's cycle detection on the orbit of a ring, configurations compared up to
+    rotation of the ring: (p, D, s), the least p with T^(t+p) x = (T^t x shifted s sites)
+    on the eventually periodic part, D the total distance the particles cover over those
+    p steps and s in 0..L-1 the shift; (-1, 0, 0) when no repetition shows within
+    ``max_steps`` steps.  A rotation is first screened by a rotation-invariant fingerprint
+    and then checked exactly.  Keeps two states.
+
+    T commutes with rotations, so each later stretch of p steps covers D again and the
+    limit velocity (Lemma 2.2: the same for every particle) is D / (N p), exactly.
     """
     none = np.empty(0, np.int64)
     tp, tv = pos.copy(), vel.copy()
     hp, hv = pos.copy(), vel.copy()
+    tcodes = ring_codes(tp, tv, length, vq)
+    tf = fingerprint(tcodes)
     run(hp, hv, length, True, p, q, vq, m, k, 1, none, none)
+    hcodes = ring_codes(hp, hv, length, vq)
+    hf = fingerprint(hcodes)
     power = lam = done = 1
-    while not same_ring(tp, tv, hp, hv, length):
+    while True:
+        if hf == tf:
+            r = rotation_of(tcodes, hcodes)
+            if r >= 0:
+                break
         if done >= max_steps:
-            return -1, 0
+            return -1, 0, 0
         if power == lam:
             tp[:], tv[:] = hp, hv
+            tcodes, tf = hcodes, hf
             power *= 2
             lam = 0
         run(hp, hv, length, True, p, q, vq, m, k, 1, none, none)
+        hcodes = ring_codes(hp, hv, length, vq)
+        hf = fingerprint(hcodes)
         lam += 1
         done += 1
-    return lam, int((hp - tp).sum())
+    return lam, int((hp - tp).sum()), int((hp[r] - tp[0]) % length)
 
 
 def successors(rows: IntArray, values: IntArray, length: int) -> IntArray:

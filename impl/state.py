@@ -245,14 +245,19 @@ class Ring(Chain):
     def time_average_velocity(self, max_steps: int | None = None) -> Fraction:
         """lim L(x, i, t)/t, exactly (Lemma 2.2), as ``spec.time_average_velocity``.
 
-        Brent's cycle detection on the configuration (two states kept, no table of
-        visited ones) finds the period p of the eventually periodic orbit and the total
-        distance r L all particles cover over one period; the limit is r L / (N p).
+        Brent's cycle detection on configurations up to rotation of the ring (two states
+        kept, no table of visited ones): it finds the least p with T^(t+p) x equal to
+        T^t x shifted by s sites on the eventually periodic part, and the total distance
+        D all particles cover over those p steps.  T commutes with the rotation, so every
+        later stretch of p steps covers D again, and the limit is D / (N p).  A free flow
+        repeats up to rotation after one step, not after the L / [v] steps it needs to
+        repeat exactly.  Each candidate is screened by a rotation-invariant fingerprint,
+        then checked exactly (a cyclic string match of gaps and velocities).
         The state itself is left as it was.  ``max_steps`` (>= 1) bounds the search.
         Unlike the spec it does not run further periods to compare the particles one by
         one (Lemma 2.2): the limit follows from the period alone, and the differential
         tests hold it equal to the spec's, which does compare them.  The search is capped
-        so that neither a position nor the running total r L <= N p [v] leaves int64.
+        so that neither a position nor the running total D <= N p [v] leaves int64.
         """
         if not self.n_particles:
             raise ModelError("the ring has no particles; the time average velocity needs one")
@@ -266,16 +271,18 @@ class Ring(Chain):
             limit if max_steps is None else min(check_whole(max_steps, "max_steps", least=1), limit)
         )
         m, k = u.magic()
-        period, total = self.kernels.ring_period(
+        period, total, shift = self.kernels.ring_period(
             self.positions, self.velocities, self.length, u.p, u.q, u.vq, m, k, cap
         )
         if period < 0:
             raise ModelError(
                 f"max_steps: the orbit did not repeat within {cap} steps; raise max_steps"
             )
-        if int(total) % self.length:
+        # the sites are the same set shifted by s, so D = N s (mod L)
+        if (int(total) - self.n_particles * int(shift)) % self.length:
             raise ClaimViolation(
-                f"over a period the particles covered {total}, not a multiple of L"
+                f"over a period the particles covered {total}, not N s = "
+                f"{self.n_particles} * {shift} modulo L"
             )
         return Fraction(int(total), self.n_particles * int(period))
 

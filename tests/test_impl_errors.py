@@ -171,7 +171,7 @@ def test_unknown_backend_and_search_limit() -> None:
     assert "backend must be one of" in one_line(err)
     ring = impl.Ring.from_arrays([0], [0], 1000, "1/7", 1)
     with pytest.raises(spec.ModelError) as err:
-        ring.time_average_velocity(max_steps=10)
+        ring.time_average_velocity(max_steps=5)  # 7 steps to reach velocity 1 at a = 1/7
     assert one_line(err).startswith("max_steps:")
     assert ring.time_average_velocity() == 1
 
