@@ -173,6 +173,32 @@ def ring_period(pos, vel, length, p, q, vq, m, k, max_steps):
 
 
 @njit(cache=True)
+def ring_transient(pos, vel, length, p, q, vq, m, k, period, max_steps):
+    """The least t with T^(t + period) x a rotation of T^t x; see ``_numpy.ring_transient``."""
+    none = np.empty(0, np.int64)
+    n = pos.shape[0]
+    tp = pos.copy()
+    tv = vel.copy()
+    hp = pos.copy()
+    hv = vel.copy()
+    run(hp, hv, length, True, p, q, vq, m, k, period, none, none)
+    tcodes = np.empty(n, np.int64)
+    hcodes = np.empty(n, np.int64)
+    fail = np.empty(n, np.int64)
+    t = 0
+    while True:
+        if ring_codes(tp, tv, length, vq, tcodes) == ring_codes(hp, hv, length, vq, hcodes):
+            prefix_function(tcodes, fail)
+            if rotation_of(tcodes, fail, hcodes) >= 0:
+                return t
+        if t >= max_steps:
+            return -1
+        run(tp, tv, length, True, p, q, vq, m, k, 1, none, none)
+        run(hp, hv, length, True, p, q, vq, m, k, 1, none, none)
+        t += 1
+
+
+@njit(cache=True)
 def batch_run(x, p, q, vq, m, k, steps, out):
     """``steps`` applications of T to every row of ``x``, into ``out``; row by row, each
     row read whole before it is written, so ``out`` may be ``x``.  The particles of a row

@@ -157,6 +157,36 @@ def ring_period(
     return lam, int((hp - tp).sum()), int((hp[r] - tp[0]) % length)
 
 
+def ring_transient(
+    pos: IntArray,
+    vel: IntArray,
+    length: int,
+    p: int,
+    q: int,
+    vq: int,
+    m: int,
+    k: int,
+    period: int,
+    max_steps: int,
+) -> int:
+    """The least t with T^(t + period) x equal to T^t x up to rotation of the ring (the
+    transient of the orbit, ``period`` from ``ring_period``), or -1 beyond ``max_steps``."""
+    none = np.empty(0, np.int64)
+    tp, tv = pos.copy(), vel.copy()
+    hp, hv = pos.copy(), vel.copy()
+    run(hp, hv, length, True, p, q, vq, m, k, period, none, none)
+    t = 0
+    while True:
+        tcodes, hcodes = ring_codes(tp, tv, length, vq), ring_codes(hp, hv, length, vq)
+        if fingerprint(tcodes) == fingerprint(hcodes) and rotation_of(tcodes, hcodes) >= 0:
+            return t
+        if t >= max_steps:
+            return -1
+        run(tp, tv, length, True, p, q, vq, m, k, 1, none, none)
+        run(hp, hv, length, True, p, q, vq, m, k, 1, none, none)
+        t += 1
+
+
 def successors(rows: IntArray, values: IntArray, length: int) -> IntArray:
     """For particles listed row by row (``rows`` sorted, ``values`` increasing within a
     row), the next particle's value in its ring: the row's first value plus L after its

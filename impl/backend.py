@@ -27,6 +27,7 @@ class Kernels:
     run: Callable[..., Any]
     stats: Callable[..., Any]
     ring_period: Callable[..., Any]
+    ring_transient: Callable[..., Any]
     batch_run: Callable[..., Any]
     batch_violation: Callable[..., Any]
 
@@ -37,6 +38,7 @@ def _kernels(name: str, module: ModuleType) -> Kernels:
         module.run,
         module.stats,
         module.ring_period,
+        module.ring_transient,
         module.batch_run,
         module.batch_violation,
     )

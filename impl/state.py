@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from fractions import Fraction
 from math import gcd
-from typing import TypeVar
+from typing import NamedTuple, TypeVar
 
 import numpy as np
 from blank_traffic.spec import HOLE, ClaimViolation, Config, ModelError, NotAdmissible, positive
@@ -259,17 +259,26 @@ class Ring(Chain):
         tests hold it equal to the spec's, which does compare them.  The search is capped
         so that neither a position nor the running total D <= N p [v] leaves int64.
         """
-        if not self.n_particles:
-            raise ModelError("the ring has no particles; the time average velocity needs one")
+        period, total, _ = self._period(max_steps)
+        return Fraction(total, self.n_particles * period)
+
+    def _search_cap(self, max_steps: int | None) -> int:
         u = self.units
         reach = int(self.positions.max()) + self.length
         limit = min(
             (INT64_MAX - reach) // max(1, u.dmax),
             INT64_MAX // (self.n_particles * max(1, u.dmax)),
         )
-        cap = (
-            limit if max_steps is None else min(check_whole(max_steps, "max_steps", least=1), limit)
-        )
+        if max_steps is None:
+            return limit
+        return min(check_whole(max_steps, "max_steps", least=1), limit)
+
+    def _period(self, max_steps: int | None) -> tuple[int, int, int]:
+        """(p, D, s) of the cycle detection (see ``time_average_velocity``), checked."""
+        if not self.n_particles:
+            raise ModelError("the ring has no particles; the time average velocity needs one")
+        u = self.units
+        cap = self._search_cap(max_steps)
         m, k = u.magic()
         period, total, shift = self.kernels.ring_period(
             self.positions, self.velocities, self.length, u.p, u.q, u.vq, m, k, cap
@@ -284,7 +293,39 @@ class Ring(Chain):
                 f"over a period the particles covered {total}, not N s = "
                 f"{self.n_particles} * {shift} modulo L"
             )
-        return Fraction(int(total), self.n_particles * int(period))
+        return int(period), int(total), int(shift)
+
+    def cycle(self, max_steps: int | None = None) -> Cycle:
+        """The periodic regime of the orbit up to rotation: ``Cycle(transient, period,
+        shift, distance)``, the least t and p with T^(t + p) x = T^t x shifted by s sites,
+        and the distance D all particles cover in p steps there; the time average
+        velocity is D / (N p) (``Cycle.velocity``).  Runs about twice the steps of
+        ``time_average_velocity``; the state is left as it was."""
+        period, total, shift = self._period(max_steps)
+        u = self.units
+        m, k = u.magic()
+        cap = max(1, self._search_cap(max_steps) - period)
+        transient = self.kernels.ring_transient(
+            self.positions, self.velocities, self.length, u.p, u.q, u.vq, m, k, period, cap
+        )
+        if transient < 0:  # cannot happen: the period was found within the cap
+            raise ClaimViolation("the transient was not found within the period's search")
+        return Cycle(int(transient), period, shift, total, self.n_particles)
+
+
+class Cycle(NamedTuple):
+    """The periodic regime of a ring's orbit, up to rotation (``Ring.cycle``)."""
+
+    transient: int
+    period: int
+    shift: int
+    distance: int
+    particles: int
+
+    @property
+    def velocity(self) -> Fraction:
+        """The time average velocity D / (N p) (Lemma 2.2)."""
+        return Fraction(self.distance, self.particles * self.period)
 
 
 class Line(Chain):
@@ -385,4 +426,4 @@ def check_particles(
         )
 
 
-__all__ = ["Chain", "Line", "Ring"]
+__all__ = ["Chain", "Cycle", "Line", "Ring"]

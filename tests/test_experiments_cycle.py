@@ -100,3 +100,31 @@ def test_backends_agree_on_a_larger_random_ring(backend: str) -> None:
     speed = ring.time_average_velocity()
     assert speed == reference.time_average_velocity()
     assert speed in spec.fundamental_diagram(Fraction(1100, length), "1/2")
+
+
+def rotations(x: spec.Config) -> set[spec.Config]:
+    return {x[s:] + x[:s] for s in range(len(x))}
+
+
+def spec_cycle(x: spec.Config, a: Fraction, v: int) -> tuple[int, int]:
+    """(transient, period) up to rotation, from the spec's orbit: the least t, then the
+    least p, with T^(t+p) x a rotation of T^t x."""
+    states = spec.orbit(x, a, v, 6 * len(x) + 40)
+    for t in range(len(states)):
+        for p in range(1, len(states) - t):
+            if states[t + p] in rotations(states[t]):
+                return t, p
+    raise AssertionError("no cycle in the horizon")
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_cycle_transient_and_period_against_the_spec(backend: str) -> None:
+    for x, a, v in sample_rings(80, seed=12):
+        if len(x) > 14:
+            continue
+        cycle = impl.Ring.from_config(x, a, v, backend=backend).cycle()
+        assert (cycle.transient, cycle.period) == spec_cycle(x, a, v), x
+        assert cycle.velocity == spec.time_average_velocity(x, a, v)
+        later = spec.orbit(x, a, v, cycle.transient + cycle.period)
+        s = cycle.shift
+        assert later[-1] == later[cycle.transient][-s:] + later[cycle.transient][:-s]
