@@ -1,0 +1,143 @@
+"""What the experiments share: densities, ring sizes, exact JSON, the branches of (e:00)."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterable
+from fractions import Fraction
+from math import floor
+from pathlib import Path
+from typing import Any
+
+from blank_traffic.spec import ModelError, fundamental_diagram, gamma1, gamma2, positive
+from blank_traffic.spec.jams import w
+from blank_traffic.spec.params import to_fraction
+
+#: The JSON ``kind`` of each command's output (``--from`` accepts only these).
+KINDS = {
+    "fd": "blank-traffic fd",
+    "hysteresis": "blank-traffic hysteresis",
+    "atlas": "blank-traffic atlas",
+}
+
+
+def frac(x: Fraction | int) -> str:
+    """A Fraction as the JSON string "p/q" (or "p")."""
+    return str(Fraction(x))
+
+
+def unfrac(text: object, what: str) -> Fraction:
+    """The Fraction of a "p/q" string read back from JSON."""
+    if not isinstance(text, str):
+        raise ModelError(f"{what}: expected a 'p/q' string, got {text!r}")
+    return to_fraction(text, what)
+
+
+def parse_densities(text: str) -> list[Fraction]:
+    """``start:stop:step`` (stop included when the grid reaches it) or a comma list, each
+    exact ("0.02", "1/3"), each strictly between 0 and 1."""
+    text = text.strip()
+    if ":" in text:
+        parts = text.split(":")
+        if len(parts) != 3:
+            raise ModelError(f"--densities: {text!r} is not start:stop:step, e.g. 0.02:0.98:0.02")
+        start, stop, step = (to_fraction(p, "--densities") for p in parts)
+        if step <= 0 or stop < start:
+            raise ModelError(f"--densities: {text!r} needs step > 0 and start <= stop")
+        count = floor((stop - start) / step) + 1
+        if count > 100_000:
+            raise ModelError(f"--densities: {text!r} has {count} densities; use a larger step")
+        values = [start + k * step for k in range(count)]
+    else:
+        values = [to_fraction(p, "--densities") for p in text.split(",") if p.strip()]
+    if not values:
+        raise ModelError("--densities: no density given; e.g. --densities 0.02:0.98:0.02")
+    for rho in values:
+        if not 0 < rho < 1:
+            raise ModelError(f"--densities: {rho} is outside (0, 1); give densities 0 < rho < 1")
+    return values
+
+
+def ring_count(rho: Fraction, length: int) -> int:
+    """N = round(rho L), halves up: the particles of the ring that stands for rho; refused
+    when L is too small to hold the density with 1 <= N <= L - 1."""
+    count = floor(rho * length + Fraction(1, 2))
+    if not 1 <= count <= length - 1:
+        need = max(
+            floor(1 / (2 * rho)) + 1 if rho < Fraction(1, 2) else 2,
+            floor(1 / (2 * (1 - rho))) + 1 if rho > Fraction(1, 2) else 2,
+        )
+        raise ModelError(
+            f"--length {length} is too small for the density {rho} (it rounds to {count} "
+            f"particles of {length} sites); use --length {need} or more"
+        )
+    return count
+
+
+def check_length(length: object, least: int = 2) -> int:
+    if isinstance(length, bool) or not isinstance(length, int) or length < least:
+        raise ModelError(f"--length must be a whole number >= {least}, got {length!r}")
+    return length
+
+
+def lower_branch(rho: Fraction, a: Fraction, v: Fraction) -> Fraction:
+    """The lower branch of (e:00): min{v, (1/rho - 1)/w}."""
+    return min(v, (1 / rho - 1) / w(0, a))
+
+
+def branch(speed: Fraction, rho: Fraction, a: Fraction, v: Fraction) -> str:
+    """"upper" when V = v (every particle free), "lower" when V is the lower branch of
+    (e:00) and below v, "other" for a value (e:00) does not give (v > 1, Section 1)."""
+    if speed == v:
+        return "upper"
+    if speed == lower_branch(rho, a, v):
+        return "lower"
+    return "other"
+
+
+def fd_values(rho: Fraction, a: Fraction, v: Fraction) -> list[str]:
+    """The value(s) of (e:00) at rho, sorted, as "p/q" strings."""
+    return [frac(x) for x in sorted(fundamental_diagram(rho, a, v))]
+
+
+def critical(a: Fraction, v: Fraction) -> dict[str, str]:
+    return {"gamma1": frac(gamma1(a, v)), "gamma2": frac(gamma2(v))}
+
+
+def parameters(a: object, v: object) -> tuple[Fraction, Fraction]:
+    return positive(a, "--a"), positive(v, "--v")
+
+
+def load(path: str, kind: str) -> dict[str, Any]:
+    """A JSON file written by the command ``kind`` (checked), for redrawing (--from)."""
+    try:
+        data = json.loads(Path(path).read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ModelError(f"--from {path}: no such file") from None
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise ModelError(f"--from {path}: not a JSON file of blank-traffic ({err})") from None
+    if not isinstance(data, dict) or data.get("kind") != KINDS[kind]:
+        raise ModelError(
+            f"--from {path}: not the output of 'blank-traffic {kind} --json' "
+            f"(its kind is {data.get('kind') if isinstance(data, dict) else None!r})"
+        )
+    return data
+
+
+def wilson(k: int, n: int) -> tuple[float, float]:
+    """The 95% Wilson score interval for k successes in n trials (z = 1.959964)."""
+    if n == 0:
+        return 0.0, 1.0
+    z = 1.959963984540054
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * ((p * (1 - p) / n + z * z / (4 * n * n)) ** 0.5) / (1 + z * z / n)
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def unique(items: Iterable[str]) -> list[str]:
+    out: list[str] = []
+    for item in items:
+        if item not in out:
+            out.append(item)
+    return out
