@@ -7,6 +7,7 @@ import argparse
 import sys
 from collections.abc import Callable, Sequence
 
+from blank_traffic.experiments.cli import register_atlas, register_fd, register_hysteresis
 from blank_traffic.extras import require
 from blank_traffic.output import set_command
 from blank_traffic.proofs.cli import register as register_prove
@@ -70,6 +71,9 @@ def build_parser() -> argparse.ArgumentParser:
 #: Further sub-commands: (name, function that fills its parser and sets ``run``).
 EXTENSIONS: list[tuple[str, Callable[[argparse.ArgumentParser], None]]] = [
     ("prove", register_prove),
+    ("fd", register_fd),
+    ("hysteresis", register_hysteresis),
+    ("atlas", register_atlas),
 ]
 
 

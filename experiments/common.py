@@ -86,7 +86,7 @@ def lower_branch(rho: Fraction, a: Fraction, v: Fraction) -> Fraction:
 
 
 def branch(speed: Fraction, rho: Fraction, a: Fraction, v: Fraction) -> str:
-    """"upper" when V = v (every particle free), "lower" when V is the lower branch of
+    """ "upper" when V = v (every particle free), "lower" when V is the lower branch of
     (e:00) and below v, "other" for a value (e:00) does not give (v > 1, Section 1)."""
     if speed == v:
         return "upper"

@@ -1,0 +1,241 @@
+"""The subcommands ``fd``, ``hysteresis`` and ``atlas``: parse, validate, run, write.
+
+Only the standard library and blank_traffic.spec are imported at module level; the
+engine, matplotlib and Dask are imported when a command needs them.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import Any
+
+from blank_traffic.spec import ModelError
+
+PICTURES_HINT = "pictures need matplotlib: pip install 'blank-traffic[plot]'"
+
+
+def add_outputs(parser: argparse.ArgumentParser, name: str) -> None:
+    parser.add_argument("--png", metavar="FILE", help="write the picture as PNG")
+    parser.add_argument("--svg", metavar="FILE", help="write the picture as SVG")
+    parser.add_argument("--json", metavar="FILE", help="write the exact data as JSON")
+    parser.add_argument(
+        "--from",
+        dest="source",
+        metavar="FILE",
+        help=f"redraw from a JSON file of 'blank-traffic {name} --json' without rerunning",
+    )
+    parser.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="run the sweep on the Dask cluster at ADDRESS (e.g. tcp://127.0.0.1:8786)",
+    )
+
+
+def check_outputs(args: argparse.Namespace) -> None:
+    from blank_traffic.output import check_writable
+
+    for option in ("png", "svg", "json"):
+        path = getattr(args, option)
+        if path is not None:
+            check_writable(path, f"--{option}")
+    if args.scheduler is not None:
+        from blank_traffic.sweep import check_scheduler
+
+        check_scheduler(args.scheduler)
+
+
+def write_outputs(args: argparse.Namespace, data: dict[str, Any], draw: Any) -> None:
+    """The JSON, then the pictures (or one line saying how to get them)."""
+    from blank_traffic.output import write_json
+
+    if args.json is not None and args.source is None:
+        write_json(args.json, data)
+    pictures = [p for p in (args.png, args.svg) if p is not None]
+    if not pictures:
+        return
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError:
+        print(f"blank-traffic: {PICTURES_HINT}", file=sys.stderr)
+        return
+    for path in pictures:
+        draw(data, path)
+
+
+def positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {value}")
+    return value
+
+
+def cmd_fd(args: argparse.Namespace) -> int:
+    from blank_traffic import plot
+
+    from .common import load, parameters, parse_densities, ring_count
+    from .fd import check_starts, fundamental_diagram_experiment
+
+    check_outputs(args)
+    if args.source is not None:
+        data = load(args.source, "fd")
+    else:
+        a, v = parameters(args.a, args.v)
+        densities = parse_densities(args.densities)
+        starts = check_starts(args.starts, v)
+        for rho in densities:
+            ring_count(rho, args.length)
+        data = fundamental_diagram_experiment(
+            a, v, args.length, densities, starts, args.seeds, args.seed, args.scheduler
+        )
+    write_outputs(args, data, plot.fd_figure)
+    summarize_fd(data)
+    return 0
+
+
+def summarize_fd(data: dict[str, Any]) -> None:
+    """One line for the diagram, one per random family and density in (gamma_1, gamma_2)."""
+    from fractions import Fraction
+
+    p = data["parameters"]
+    points = data["points"]
+    off = sum(1 for x in points if not x["on_fd"])
+    print(
+        f"fd: a = {p['a']}, v = {p['v']}, L = {p['length']}: {len(points)} exact points, "
+        f"{off} off (e:00); gamma_1 = {data['gamma1']}, gamma_2 = {data['gamma2']}"
+    )
+    g1, g2 = Fraction(data["gamma1"]), Fraction(data["gamma2"])
+    for row in data["random_starts"]:
+        if not g1 < Fraction(row["density"]) < g2:
+            continue
+        print(
+            f"  {row['family']:17} rho = {row['density']:>8}: upper branch {row['upper']}/"
+            f"{row['rings']}, 95% [{row['wilson95'][0]}, {row['wilson95'][1]}]"
+        )
+
+
+def register_fd(parser: argparse.ArgumentParser) -> None:
+    parser.description = (
+        "The fundamental diagram by experiment (Fig. 3): for each density and start family "
+        "the exact time-average velocity V of a ring (cycle detection), beside (e:00)."
+    )
+    parser.add_argument("--a", default="1/2", help="acceleration a, e.g. 1/2 (default 1/2)")
+    parser.add_argument("--v", default="1", help="maximal velocity v (default 1)")
+    parser.add_argument("--length", type=positive_int, default=1000, help="ring length L")
+    parser.add_argument(
+        "--densities",
+        default="0.02:0.98:0.02",
+        help="start:stop:step or a comma list, each in (0, 1); rho stands for the ring "
+        "with round(rho L) particles (default 0.02:0.98:0.02)",
+    )
+    parser.add_argument(
+        "--starts",
+        default="free,jammed,random,perturbed",
+        help="comma list of free, jammed, random, random-velocities, perturbed "
+        "(default free,jammed,random,perturbed)",
+    )
+    parser.add_argument(
+        "--seeds", type=positive_int, default=1, help="rings per density of each random start"
+    )
+    parser.add_argument("--seed", type=int, default=0, help="first seed of the random starts")
+    add_outputs(parser, "fd")
+    parser.set_defaults(run=cmd_fd)
+
+
+def cmd_hysteresis(args: argparse.Namespace) -> int:
+    from blank_traffic import plot
+
+    from .common import load, parameters
+    from .hysteresis import check_protocol, hysteresis_experiment
+
+    check_outputs(args)
+    if args.source is not None:
+        data = load(args.source, "hysteresis")
+    else:
+        a, v = parameters(args.a, args.v)
+        protocol = check_protocol(args.protocol)
+        if args.length < 3:
+            raise ModelError(f"--length must be at least 3 for a loop, got {args.length}")
+        seeds = [args.seed + k for k in range(args.seeds)]
+        data = hysteresis_experiment(a, v, args.length, protocol, seeds, args.scheduler)
+    write_outputs(args, data, plot.loop_figure)
+    p = data["parameters"]
+    for lp in data["loops"]:
+        print(
+            f"hysteresis: a = {p['a']}, L = {p['length']}, {p['protocol']}"
+            + (f" seed {lp['seed']}" if lp["seed"] is not None else "")
+            + f": leaves the upper branch at rho = {lp['leave_up']} going up, returns at "
+            f"rho = {lp['return_down']} coming down (gamma_1 = {data['gamma1']}, "
+            f"gamma_2 = {data['gamma2']})"
+        )
+    return 0
+
+
+def register_hysteresis(parser: argparse.ArgumentParser) -> None:
+    parser.description = (
+        "The hysteresis loop: an adiabatic density sweep on one ring, one particle added "
+        "at a time up to rho = 1 - 1/L, then removed back to one particle; after each "
+        "change the ring runs to its periodic regime and the exact V is recorded. "
+        "gentle: add in the middle of the longest run of holes (ties: the smallest first "
+        "site) with the velocity min{v, room} the map A would give, cap the particle "
+        "behind as A would; remove the leader of the longest jam (ties: the smallest first "
+        "site), else the particle at the smallest site. random: add at a uniformly random "
+        "hole with velocity 0 (capping the particle behind), remove a uniformly random "
+        "particle."
+    )
+    parser.add_argument("--a", default="1/2", help="acceleration a (default 1/2)")
+    parser.add_argument("--v", default="1", help="maximal velocity v (default 1)")
+    parser.add_argument("--length", type=positive_int, default=1000, help="ring length L")
+    parser.add_argument("--protocol", default="gentle", help="gentle or random")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the random protocol")
+    parser.add_argument(
+        "--seeds",
+        type=positive_int,
+        default=1,
+        help="random protocol: loops with seeds SEED, SEED + 1, ...",
+    )
+    add_outputs(parser, "hysteresis")
+    parser.set_defaults(run=cmd_hysteresis)
+
+
+def cmd_atlas(args: argparse.Namespace) -> int:
+    from blank_traffic import plot
+
+    from .atlas import atlas_experiment, check_atlas
+    from .common import load, parameters
+
+    check_outputs(args)
+    if args.source is not None:
+        data = load(args.source, "atlas")
+    else:
+        a, v = parameters(args.a, args.v)
+        check_atlas(a, v, args.max_length)
+        data = atlas_experiment(a, v, args.max_length, args.scheduler)
+    write_outputs(args, data, plot.atlas_figure)
+    p = data["parameters"]
+    extra = data["beyond_fd"]
+    print(
+        f"atlas: a = {p['a']}, v = {p['v']}, rings up to {p['max_length']} sites: "
+        f"{data['rings']} rings (one per rotation), {len(extra)} values of V beyond (e:00)"
+        + (f", {data['rings_per_second']:.3g} rings/s" if "rings_per_second" in data else "")
+    )
+    return 0
+
+
+def register_atlas(parser: argparse.ArgumentParser) -> None:
+    parser.description = (
+        "v > 1: every admissible ring of at most --max-length sites (velocities on the "
+        "grid of multiples of 1/q within [0, v], q the denominator of a; one ring per "
+        "rotation class), every distinct time-average velocity per density, and for each "
+        "value (e:00) does not give the smallest ring that produces it."
+    )
+    parser.add_argument("--a", default="1/2", help="acceleration a (default 1/2)")
+    parser.add_argument("--v", default="2", help="maximal velocity v (default 2)")
+    parser.add_argument(
+        "--max-length", type=positive_int, default=10, help="largest ring length (default 10)"
+    )
+    add_outputs(parser, "atlas")
+    parser.set_defaults(run=cmd_atlas)

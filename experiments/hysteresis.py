@@ -1,0 +1,196 @@
+"""The hysteresis loop (beyond the paper): an adiabatic density sweep on one ring.
+
+Start empty; add one particle at a time, run the ring to its periodic regime, record the
+exact V, and continue from the first state of that regime, T^t0 x (t0 the transient up to
+rotation, ``impl.Ring.cycle``), up to N = L - 1 particles; then remove one particle at a
+time, the same way, down to one particle.
+
+Protocols (the tie-breaking is part of the definition):
+
+- ``gentle``.  Add: the longest run of holes (ties: the run whose first site is the
+  smallest site number; on the empty ring the run is the whole ring from site 0), at its
+  middle site s + (g - 1) // 2 for a run of g holes from site s, with the largest velocity
+  the map A would give there, min{v, i_+ - i - 1} (e:maps) (on the empty ring i_+ = i + L).
+  The particle behind keeps its velocity unless the new room forces it lower: x ->
+  min{x, i - i_- - 1}, as A would cap it.  Remove: the leader (rightmost site) of the
+  longest jam ((e:jam-def1)-(e:jam-def2), ``spec.jams`` on the ring; ties: the jam whose
+  first site is the smallest); if there is no jam, the particle at the smallest site.
+- ``random``.  Add: at a hole drawn uniformly (``random.Random(seed).choice`` of the holes
+  in increasing order) with velocity 0, capping the particle behind as above.  Remove: a
+  particle drawn uniformly (``randrange(N)`` over the particles in increasing site order).
+
+The path leaves the upper branch going up at the first density of the upward path with
+V < v (``leave_up``); it returns to it coming down at the first (largest) density of the
+downward path with V = v (``return_down``); None when that does not happen.
+"""
+
+from __future__ import annotations
+
+import random
+from fractions import Fraction
+from typing import Any
+
+from blank_traffic.spec import ModelError, jams
+
+from .common import KINDS, branch, critical, frac, parameters
+
+PROTOCOLS = ("gentle", "random")
+#: One job: (a, v, L, protocol, seed).
+Job = tuple[str, str, int, str, int]
+
+
+def check_protocol(name: str) -> str:
+    if name not in PROTOCOLS:
+        raise ModelError(f"--protocol: unknown protocol {name!r}; use gentle or random")
+    return name
+
+
+class Sweep:
+    """The ring between measurements: sorted sites and velocities in units 1/q."""
+
+    def __init__(self, a: Fraction, v: Fraction, length: int) -> None:
+        self.a, self.v, self.length = a, v, length
+        self.q = a.denominator * v.denominator
+        self.vq = int(v * self.q)
+        self.sites: list[int] = []
+        self.vel: list[int] = []
+
+    def holes_after(self, k: int) -> int:
+        n = len(self.sites)
+        nxt = self.sites[(k + 1) % n] + (self.length if k + 1 == n else 0)
+        return nxt - self.sites[k] - 1
+
+    def insert(self, site: int, velocity: int) -> None:
+        """A particle at the hole ``site``; the particle behind is capped as A would."""
+        import bisect
+
+        k = bisect.bisect_left(self.sites, site)
+        self.sites.insert(k, site)
+        self.vel.insert(k, velocity)
+        n = len(self.sites)
+        if n > 1:
+            behind = (k - 1) % n
+            room = (site - self.sites[behind] - 1) % self.length
+            self.vel[behind] = min(self.vel[behind], room * self.q)
+
+    def add_gentle(self) -> None:
+        n = len(self.sites)
+        if n == 0:
+            start, run = 0, self.length
+        else:
+            best = max(
+                range(n), key=lambda k: (self.holes_after(k), -((self.sites[k] + 1) % self.length))
+            )
+            start, run = (self.sites[best] + 1) % self.length, self.holes_after(best)
+        site = (start + (run - 1) // 2) % self.length
+        if n == 0:
+            room = self.length - 1
+        else:
+            ahead = next((s for s in self.sites if s > site), self.sites[0] + self.length)
+            room = ahead - site - 1
+        self.insert(site, min(self.vq, room * self.q))
+
+    def add_random(self, rng: random.Random) -> None:
+        taken = set(self.sites)
+        holes = [i for i in range(self.length) if i not in taken]
+        self.insert(rng.choice(holes), 0)
+
+    def remove_gentle(self) -> None:
+        config = self.config()
+        found = jams(config, "ring")
+        if found:
+            n, m = max(found, key=lambda jam: (jam[1] - jam[0], -jam[0]))
+            leader = m % self.length
+        else:
+            leader = self.sites[0]
+        k = self.sites.index(leader)
+        del self.sites[k], self.vel[k]
+
+    def remove_random(self, rng: random.Random) -> None:
+        k = rng.randrange(len(self.sites))
+        del self.sites[k], self.vel[k]
+
+    def config(self) -> tuple[Fraction, ...]:
+        out = [Fraction(-1)] * self.length
+        for s, x in zip(self.sites, self.vel, strict=True):
+            out[s] = Fraction(x, self.q)
+        return tuple(out)
+
+    def settle(self) -> dict[str, Any]:
+        """Run to the periodic regime; record V; keep the first state of the regime."""
+        import blank_traffic.impl as impl
+
+        ring = impl.Ring.from_arrays(self.sites, self.vel, self.length, self.a, self.v, self.q)
+        cycle = ring.cycle()
+        ring.run(cycle.transient)
+        order = (ring.positions % self.length).argsort(kind="stable")
+        self.sites = (ring.positions % self.length)[order].tolist()
+        scale = self.q // ring.units.q if self.q % ring.units.q == 0 else None
+        velocities = ring.velocities[order].tolist()
+        if scale is None:
+            self.vel = [x * self.q // ring.units.q for x in velocities]
+        else:
+            self.vel = [x * scale for x in velocities]
+        rho = Fraction(len(self.sites), self.length)
+        speed = cycle.velocity
+        return {
+            "particles": len(self.sites),
+            "density": frac(rho),
+            "V": frac(speed),
+            "branch": branch(speed, rho, self.a, self.v),
+            "transient": cycle.transient,
+            "period": cycle.period,
+        }
+
+
+def loop(job: Job) -> dict[str, Any]:
+    """One adiabatic sweep up and down (a sweep job; module level so that it pickles)."""
+    a_text, v_text, length, protocol, seed = job
+    a, v = parameters(a_text, v_text)
+    state = Sweep(a, v, length)
+    rng = random.Random(seed)
+    up, down = [], []
+    for _ in range(length - 1):
+        state.add_gentle() if protocol == "gentle" else state.add_random(rng)
+        up.append(state.settle())
+    for _ in range(length - 2):
+        state.remove_gentle() if protocol == "gentle" else state.remove_random(rng)
+        down.append(state.settle())
+    leave = next((r["density"] for r in up if Fraction(r["V"]) < v), None)
+    back = next((r["density"] for r in down if Fraction(r["V"]) == v), None)
+    return {
+        "protocol": protocol,
+        "seed": seed if protocol == "random" else None,
+        "up": up,
+        "down": down,
+        "leave_up": leave,
+        "return_down": back,
+    }
+
+
+def hysteresis_experiment(
+    a: object,
+    v: object,
+    length: int,
+    protocol: str,
+    seeds: list[int],
+    scheduler: str | None = None,
+) -> dict[str, Any]:
+    """The loops as JSON-ready data: one loop per seed (one for gentle)."""
+    from blank_traffic.output import provenance
+    from blank_traffic.sweep import sweep
+
+    acc, vmax = parameters(a, v)
+    check_protocol(protocol)
+    if length < 3:
+        raise ModelError(f"--length must be at least 3 for a loop up and down, got {length}")
+    runs = seeds if protocol == "random" else seeds[:1]
+    jobs: list[Job] = [(frac(acc), frac(vmax), length, protocol, s) for s in runs]
+    loops = sweep(loop, jobs, scheduler, label="hysteresis")
+    return {
+        "kind": KINDS["hysteresis"],
+        "provenance": provenance(),
+        "parameters": {"a": frac(acc), "v": frac(vmax), "length": length, "protocol": protocol},
+        **critical(acc, vmax),
+        "loops": loops,
+    }
