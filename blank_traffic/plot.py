@@ -252,8 +252,7 @@ def space_time(states: Sequence[Sequence[object]], a: object, v: object, path: s
                 image[t, i] = float(value)
     height = min(9.0, 1.2 + 0.22 * len(states))
     fig, ax = plt.subplots(figsize=(min(12.0, 1.5 + 0.25 * width), height))
-    cmap = plt.get_cmap("viridis").copy()
-    cmap.set_bad("white")
+    cmap = plt.get_cmap("viridis").with_extremes(bad="white")
     shown = ax.imshow(
         np.ma.masked_invalid(image),
         cmap=cmap,

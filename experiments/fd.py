@@ -3,7 +3,9 @@ seed, the exact time-average velocity V of a ring of L sites, by the fast engine
 detection (``impl.Ring.cycle``), beside the value(s) of (e:00).
 
 A requested density rho stands for the ring with N = round(rho L) particles (halves up),
-whose exact density N/L is what every point records (beside the requested rho).  Random
+whose exact density N/L is what every point records (beside the requested rho); when
+several requested densities round to one N, only the first is run (no ring is counted
+twice).  Random
 families use the seeds seed0, seed0 + 1, ... (the same seeds at every density); the
 deterministic ones have one point per density.  ``free`` and ``perturbed`` are defined up
 to gamma_2 only (proof of Theorem 3.1); their points beyond it are listed as skipped.
@@ -109,8 +111,12 @@ def jobs_for(
     """The jobs of a diagram, and the (density, family) pairs that are not defined."""
     jobs: list[Job] = []
     skipped: list[dict[str, str]] = []
+    counts: set[int] = set()
     for rho in densities:
         count = ring_count(rho, length)
+        if count in counts:  # another requested density already stands for this ring
+            continue
+        counts.add(count)
         for family in starts:
             if family in ("free", "perturbed") and Fraction(count, length) > gamma2(v):
                 skipped.append(

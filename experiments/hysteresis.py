@@ -30,11 +30,13 @@ import random
 from fractions import Fraction
 from typing import Any
 
-from blank_traffic.spec import ModelError, jams
+from blank_traffic.spec import ModelError, jams, render
 
 from .common import KINDS, branch, critical, frac, parameters
 
 PROTOCOLS = ("gentle", "random")
+#: Rings up to this length record each configuration before it is run (``start``).
+REPLAY_LENGTH = 64
 #: One job: (a, v, L, protocol, seed).
 Job = tuple[str, str, int, str, int]
 
@@ -117,8 +119,12 @@ class Sweep:
         return tuple(out)
 
     def settle(self) -> dict[str, Any]:
-        """Run to the periodic regime; record V; keep the first state of the regime."""
+        """Run to the periodic regime; record V; keep the first state of the regime.
+        On rings of at most ``REPLAY_LENGTH`` sites the record also holds the
+        configuration before the run (``start``, paper notation), for replaying."""
         import blank_traffic.impl as impl
+
+        before = render(self.config(), self.a, " ") if self.length <= REPLAY_LENGTH else None
 
         ring = impl.Ring.from_arrays(self.sites, self.vel, self.length, self.a, self.v, self.q)
         cycle = ring.cycle()
@@ -133,7 +139,7 @@ class Sweep:
             self.vel = [x * scale for x in velocities]
         rho = Fraction(len(self.sites), self.length)
         speed = cycle.velocity
-        return {
+        record = {
             "particles": len(self.sites),
             "density": frac(rho),
             "V": frac(speed),
@@ -141,6 +147,9 @@ class Sweep:
             "transient": cycle.transient,
             "period": cycle.period,
         }
+        if before is not None:
+            record["start"] = before
+        return record
 
 
 def loop(job: Job) -> dict[str, Any]:
