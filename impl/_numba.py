@@ -82,16 +82,22 @@ def ring_codes(pos, vel, length, vq, codes):
     for i in range(n - 1):
         codes[i] = (pos[i + 1] - pos[i]) * (vq + 1) + vel[i]
     codes[n - 1] = (pos[0] + length - pos[n - 1]) * (vq + 1) + vel[n - 1]
-    total = 0
     h0 = mix(codes[0] * 3 + 1)
     h1 = mix(codes[1 % n] * 3 + 1)
     a = h0
     b = h1
-    for i in range(n):
-        c = mix(codes[(i + 2) % n] * 3 + 1) if i + 2 < n else (h0 if i + 2 == n else h1)
+    total = 0
+    for i in range(n - 2):
+        c = mix(codes[i + 2] * 3 + 1)
         total += mix(a * 31 + b * 1000003 + c)
         a = b
         b = c
+    # the windows that wrap around: (n-2, n-1, 0) and (n-1, 0, 1)
+    if n >= 2:
+        total += mix(a * 31 + b * 1000003 + h0)
+        total += mix(b * 31 + h0 * 1000003 + h1)
+    else:
+        total += mix(h0 * 31 + h0 * 1000003 + h0)
     return total
 
 
