@@ -27,7 +27,7 @@ def _exact_brent() -> Any:
     from numba import njit
 
     @njit(cache=False)
-    def same_ring(pa, va, pb, vb, length):  # type: ignore[no-untyped-def]
+    def same_ring(pa, va, pb, vb, length):
         n = pa.shape[0]
         target = pb[0] + (pa[0] - pb[0]) % length
         j = np.searchsorted(pb, target)
@@ -45,7 +45,7 @@ def _exact_brent() -> Any:
         return True
 
     @njit(cache=False)
-    def ring_period(pos, vel, length, p, q, vq, m, k):  # type: ignore[no-untyped-def]
+    def ring_period(pos, vel, length, p, q, vq, m, k):
         none = np.empty(0, np.int64)
         tp, tv, hp, hv = pos.copy(), vel.copy(), pos.copy(), vel.copy()
         _numba.run(hp, hv, length, True, p, q, vq, m, k, 1, none, none)
@@ -93,14 +93,14 @@ def bench_fd() -> list[str]:
 
         return wrapper
 
-    impl.Ring.cycle, impl.Ring.run = timed(real_cycle), timed(real_run)  # type: ignore[method-assign]
+    impl.Ring.cycle, impl.Ring.run = timed(real_cycle), timed(real_run)
     try:
         began = time.perf_counter()
         for job in jobs:
             fd.point(job)
         took = time.perf_counter() - began
     finally:
-        impl.Ring.cycle, impl.Ring.run = real_cycle, real_run  # type: ignore[method-assign]
+        impl.Ring.cycle, impl.Ring.run = real_cycle, real_run
     return [
         f"(E1)  fd, L = 10^4, 50 densities x 4 starts: {len(jobs)} exact points "
         f"({len(skipped)} undefined: free/perturbed above gamma_2) in {took:.1f} s, "
