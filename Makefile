@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: install test verify lint proofs bench clean
+.PHONY: install test verify lint proofs bench figures clean
 
 install: $(STAMP)
 
@@ -29,6 +29,11 @@ verify: install lint test proofs
 
 bench: install
 	$(BIN)/python bench/run.py
+
+# docs/figures/: every picture of docs/HYSTERESIS.md with its exact data (about a minute;
+# not part of verify; tests/test_experiments_figures.py checks the data is current)
+figures: install
+	$(BIN)/python -m blank_traffic.experiments.figures docs/figures
 
 clean:
 	rm -rf $(VENV) build dist *.egg-info .pytest_cache .mypy_cache .ruff_cache .hypothesis

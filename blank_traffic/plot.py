@@ -232,11 +232,53 @@ def atlas_figure(data: dict[str, Any], path: str) -> None:
     _save(fig, path)
 
 
-def space_time(states: Sequence[Sequence[object]], a: object, v: object, path: str) -> None:
+def _grid_image(
+    image: Any, vmin: float, vmax: float, cmap_name: str, title: str, first: int = 0
+) -> tuple[Any, Any]:
+    """A space-time image (rows = time, downward), masked cells blank, with a colour bar."""
+    plt = _pyplot()
+    import numpy as np
+
+    steps, width = image.shape
+    height = min(9.0, 1.4 + 0.24 * steps)
+    fig, ax = plt.subplots(figsize=(min(12.0, 2.0 + 0.26 * width), height))
+    cmap = plt.get_cmap(cmap_name).with_extremes(bad="white")
+    shown = ax.imshow(
+        np.ma.masked_invalid(image),
+        cmap=cmap,
+        vmin=vmin,
+        vmax=vmax,
+        aspect="auto",
+        interpolation="nearest",
+        extent=(first - 0.5, first + width - 0.5, steps - 0.5, -0.5),
+    )
+    ax.set_xlabel("site i")
+    ax.set_ylabel("time t")
+    ax.set_title(title, fontsize=10)
+    if width <= 90:
+        ax.set_xticks(range(first, first + width, max(1, width // 15)))
+    ax.set_yticks(range(0, steps, max(1, steps // 12)))
+    if width <= 90 and steps <= 90:
+        ax.set_xticks([first + x - 0.5 for x in range(width + 1)], minor=True)
+        ax.set_yticks([y - 0.5 for y in range(steps + 1)], minor=True)
+        ax.grid(which="minor", color="0.85", lw=0.4)
+    ax.tick_params(which="minor", length=0)
+    bar = fig.colorbar(shown, ax=ax, fraction=0.04, pad=0.02)
+    bar.set_label("velocity")
+    return fig, ax
+
+
+def space_time(
+    states: Sequence[Sequence[object]],
+    a: object,
+    v: object,
+    path: str,
+    *,
+    title: str | None = None,
+) -> None:
     """The space-time diagram of ``states`` (spec configurations, one per time step) in
     the paper's orientation: time downward, one column per site; particles coloured by
     velocity (colour bar), holes blank."""
-    plt = _pyplot()
     import numpy as np
 
     vmax = positive(v, "v")
@@ -250,29 +292,63 @@ def space_time(states: Sequence[Sequence[object]], a: object, v: object, path: s
             value = to_fraction(x, f"site {i}")
             if value >= 0:
                 image[t, i] = float(value)
-    height = min(9.0, 1.2 + 0.22 * len(states))
-    fig, ax = plt.subplots(figsize=(min(12.0, 1.5 + 0.25 * width), height))
-    cmap = plt.get_cmap("viridis").with_extremes(bad="white")
-    shown = ax.imshow(
-        np.ma.masked_invalid(image),
-        cmap=cmap,
-        vmin=0,
-        vmax=float(vmax),
-        aspect="auto",
-        interpolation="nearest",
-        origin="upper",
-        extent=(-0.5, width - 0.5, len(states) - 0.5, -0.5),
-    )
-    ax.set_xlabel("site i")
-    ax.set_ylabel("time t")
-    ax.set_title(f"Space-time diagram: a = {acc}, v = {vmax}")
-    if width <= 60:
-        ax.set_xticks(range(0, width, max(1, width // 20)))
-    ax.set_xticks([x - 0.5 for x in range(width + 1)], minor=True)
-    ax.set_yticks([y - 0.5 for y in range(len(states) + 1)], minor=True)
-    if width <= 80 and len(states) <= 80:
-        ax.grid(which="minor", color="0.85", lw=0.4)
-    ax.tick_params(which="minor", length=0)
-    bar = fig.colorbar(shown, ax=ax, fraction=0.04, pad=0.02)
-    bar.set_label("velocity")
+    name = title or f"Space-time diagram: a = {acc}, v = {vmax}"
+    fig, _ = _grid_image(image, 0.0, float(vmax), "viridis", name)
     _save(fig, path)
+
+
+def signed_space_time(data: dict[str, Any], path: str) -> None:
+    """Fig. 2 from ``experiments.figures.fig2`` data: signed velocities (diverging
+    colours, -v to v), holes blank, the sites first..first+width-1."""
+    import numpy as np
+
+    first, width = data["first"], data["width"]
+    v = float(Fraction(data["v"]))
+    image = np.full((len(data["rows"]), width), np.nan)
+    for t, row in enumerate(data["rows"]):
+        for site, x in row:
+            if first <= site < first + width:
+                image[t, site - first] = _f(x)
+    note = "" if data["last_admissible"] else "; the last row is not admissible (E4)"
+    title = f"Fig. 2, reading '{data['reading']}': a = {data['a']}, v = {data['v']}{note}"
+    fig, _ = _grid_image(image, -v, v, "coolwarm", title, first)
+    _save(fig, path)
+
+
+def basin_figure(data: dict[str, Any], path: str) -> None:
+    """Fig. 4 from ``experiments.figures.fig4`` data: the line dynamics of a jam, the jam
+    outlined in black and its basin of attraction (Theorem 2.1) bracketed in red."""
+    import numpy as np
+    from matplotlib.patches import Rectangle
+
+    a = Fraction(data["a"])
+    rows = [spec_parse(r["state"], a) for r in data["rows"]]
+    width = max(len(r) for r in rows)
+    lo = min([0, *(r["basin"][0] for r in data["rows"] if r["basin"])])
+    image = np.full((len(rows), width - lo), np.nan)
+    for t, state in enumerate(rows):
+        for i, x in enumerate(state):
+            if x >= 0:
+                image[t, i - lo] = float(x)
+    fig, ax = _grid_image(image, 0.0, float(Fraction(data["v"])), "viridis", "", lo)
+    for r in data["rows"]:
+        t = r["t"]
+        if r["jam"]:
+            n, m = r["jam"]
+            ax.add_patch(Rectangle((n - 0.5, t - 0.45), m - n + 1, 0.9, fill=False, lw=1.6, ec="k"))
+        if r["basin"]:
+            k, m = r["basin"]
+            ax.annotate("[", (k - 0.5, t), color="tab:red", fontsize=13, ha="center", va="center")
+            ax.annotate("]", (m + 0.5, t), color="tab:red", fontsize=13, ha="center", va="center")
+    ax.set_title(
+        f"Fig. 4: jam (box) and its basin (red brackets, Theorem 2.1), a = {data['a']}, "
+        f"start {data['first']}",
+        fontsize=10,
+    )
+    _save(fig, path)
+
+
+def spec_parse(text: str, a: Fraction) -> Any:
+    from blank_traffic.spec import parse
+
+    return parse(text, a)
