@@ -62,15 +62,22 @@ def draw_fd(ax: Any, a: Fraction, v: Fraction, *, labels: bool = True) -> None:
     vf = float(v)
     ax.axvspan(g1, g2, color="0.92", zorder=0, label="coexistence" if labels else None)
     ax.plot(
-        [0, g2], [vf, vf], color="k", lw=2.2, zorder=1, label="(e:00) upper" if labels else None
+        [0, g2],
+        [vf, vf],
+        color="0.35",
+        lw=3.0,
+        alpha=0.6,
+        zorder=1,
+        label="(e:00) upper branch" if labels else None,
     )
     n = 200
     rhos = [g1 + (1 - g1) * k / n for k in range(n + 1)]
     ax.plot(
         rhos,
         [min(vf, (1 / r - 1) / ww) for r in rhos],
-        color="k",
-        lw=1.4,
+        color="0.35",
+        lw=3.0,
+        alpha=0.35,
         zorder=1,
         label="(e:00) lower branch" if labels else None,
     )
@@ -192,13 +199,15 @@ def random_starts_figure(datasets: Sequence[dict[str, Any]], path: str) -> None:
                 capsize=2,
                 label=f"{family}, L = {length}",
             )
-    ax.set_xlim(0, 1)
+    shown = [_f(r["density"]) for data in datasets for r in data["random_starts"]]
+    lo, hi = min([g1, *shown]), max([g2, *shown])
+    ax.set_xlim(lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo))
     ax.set_ylim(-0.03, 1.05)
     ax.set_xlabel(r"density $\rho$")
     ax.set_ylabel("fraction on the upper branch (V = v)")
     seeds = datasets[0]["parameters"]["seeds"]
     ax.set_title(f"Random starts: a = {first['a']}, v = {first['v']}, {seeds} rings per point")
-    ax.legend(fontsize=7, loc="upper right")
+    ax.legend(fontsize=7, loc="center right")
     _save(fig, path)
 
 

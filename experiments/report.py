@@ -4,6 +4,7 @@
 (a, L, protocol, the leave/return densities; for several seeds their mean and range).
 ``python -m blank_traffic.experiments.report starts FILE...``: the random-start fractions
 of fd files, one row per (a, L, family, density) inside (gamma_1, gamma_2).
+``python -m blank_traffic.experiments.report starts-figure OUT.png FILE...``: their picture.
 """
 
 from __future__ import annotations
@@ -66,9 +67,14 @@ def starts(paths: list[str]) -> list[str]:
 
 def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else argv
-    if not args or args[0] not in ("loops", "starts"):
+    if not args or args[0] not in ("loops", "starts", "starts-figure"):
         print("usage: python -m blank_traffic.experiments.report loops|starts FILE...")
         return 2
+    if args[0] == "starts-figure":
+        from blank_traffic import plot
+
+        plot.random_starts_figure([load(path, "fd") for path in args[2:]], args[1])
+        return 0
     print("\n".join((loops if args[0] == "loops" else starts)(args[1:])))
     return 0
 
