@@ -200,8 +200,8 @@ def random_starts_figure(datasets: Sequence[dict[str, Any]], path: str) -> None:
                 label=f"{family}, L = {length}",
             )
     shown = [_f(r["density"]) for data in datasets for r in data["random_starts"]]
-    lo, hi = min([g1, *shown]), max([g2, *shown])
-    ax.set_xlim(lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo))
+    left, right = min([g1, *shown]), max([g2, *shown])
+    ax.set_xlim(left - 0.05 * (right - left), right + 0.05 * (right - left))
     ax.set_ylim(-0.03, 1.05)
     ax.set_xlabel(r"density $\rho$")
     ax.set_ylabel("fraction on the upper branch (V = v)")
