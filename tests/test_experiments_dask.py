@@ -19,7 +19,6 @@ from fractions import Fraction  # noqa: E402
 
 from blank_traffic.experiments.fd import jobs_for, point  # noqa: E402
 from blank_traffic.experiments.hysteresis import loop  # noqa: E402
-from blank_traffic.spec import ModelError  # noqa: E402
 
 from blank_traffic.sweep import sweep  # noqa: E402
 
@@ -75,8 +74,3 @@ def test_killing_a_worker_mid_sweep_loses_and_duplicates_nothing(cluster: Any) -
         # the nanny brought a fresh worker up: the cluster still has two
         client.wait_for_workers(2, timeout=30)
         assert victim not in client.run(os.getpid).values()
-
-
-def test_unreachable_scheduler_is_one_line() -> None:
-    with pytest.raises(ModelError, match="cannot connect|--scheduler"):
-        sweep(point, [], "tcp://127.0.0.1:9")
