@@ -21,6 +21,16 @@ import blank_traffic.impl as impl
 import numpy as np
 
 
+def best(work: Any, repeats: int = 3) -> float:
+    """The shortest of ``repeats`` wall-clock times of ``work()`` (a shared machine)."""
+    times = []
+    for _ in range(repeats):
+        began = time.perf_counter()
+        work()
+        times.append(time.perf_counter() - began)
+    return min(times)
+
+
 def _exact_brent() -> Any:
     """The previous cycle detection (exact configurations, no rotation), compiled."""
     from blank_traffic.impl import _numba
@@ -114,15 +124,12 @@ def bench_cycle() -> list[str]:
     sites = np.sort(rng.choice(length, n, replace=False))
     ring = impl.Ring.from_arrays(sites, np.zeros(n, np.int64), length, "1/3", 1)
     impl.Ring.from_arrays([0, 3], [0, 0], 10, "1/3", 1).cycle()  # compile or load
-    began = time.perf_counter()
     speed = ring.time_average_velocity()
-    new = time.perf_counter() - began
+    new = best(ring.time_average_velocity)
     cycle = ring.cycle()
     runs = max(1, cycle.transient + cycle.period)
     ring.copy().run(1)  # load the step kernel
-    began = time.perf_counter()
-    ring.copy().run(runs)
-    step = (time.perf_counter() - began) / runs
+    step = best(lambda: ring.copy().run(runs)) / runs
     bound = runs * step
     lines = [
         f"(E2)  exact V, L = 10^5, N = {n}, a = 1/3: {speed} in {new:.2f} s; transient "

@@ -82,22 +82,23 @@ def ring_codes(pos, vel, length, vq, codes):
     for i in range(n - 1):
         codes[i] = (pos[i + 1] - pos[i]) * (vq + 1) + vel[i]
     codes[n - 1] = (pos[0] + length - pos[n - 1]) * (vq + 1) + vel[n - 1]
-    h0 = mix(codes[0] * 3 + 1)
-    h1 = mix(codes[1 % n] * 3 + 1)
-    a = h0
-    b = h1
+    # one mix per window of three codes (K1, K2 odd 64-bit constants; arithmetic wraps)
+    c0 = codes[0]
+    c1 = codes[1 % n]
+    a = c0
+    b = c1
     total = 0
     for i in range(n - 2):
-        c = mix(codes[i + 2] * 3 + 1)
-        total += mix(a * 31 + b * 1000003 + c)
+        c = codes[i + 2]
+        total += mix(a * -7046029254386353131 + b * -4417276706812531889 + c)
         a = b
         b = c
     # the windows that wrap around: (n-2, n-1, 0) and (n-1, 0, 1)
     if n >= 2:
-        total += mix(a * 31 + b * 1000003 + h0)
-        total += mix(b * 31 + h0 * 1000003 + h1)
+        total += mix(a * -7046029254386353131 + b * -4417276706812531889 + c0)
+        total += mix(b * -7046029254386353131 + c0 * -4417276706812531889 + c1)
     else:
-        total += mix(h0 * 31 + h0 * 1000003 + h0)
+        total += mix(c0 * -7046029254386353131 + c0 * -4417276706812531889 + c0)
     return total
 
 
