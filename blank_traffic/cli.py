@@ -18,6 +18,7 @@ from fractions import Fraction
 from typing import IO, Any
 
 from blank_traffic import __version__, diagram
+from blank_traffic.experiments.cli import register_atlas, register_fd, register_hysteresis
 from blank_traffic.output import PAPER, atomic_path, check_writable, provenance, set_command
 from blank_traffic.progress import Progress
 from blank_traffic.proofs.cli import register as register_prove
@@ -772,6 +773,9 @@ EXTENSIONS: list[tuple[str, Callable[[argparse.ArgumentParser], None]]] = [
     ("prove", register_prove),
     ("vectors", register_vectors),
     ("conformance", register_conformance),
+    ("fd", register_fd),
+    ("hysteresis", register_hysteresis),
+    ("atlas", register_atlas),
 ]
 
 

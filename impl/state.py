@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from fractions import Fraction
 from math import gcd
-from typing import TypeVar
+from typing import NamedTuple, TypeVar
 
 import numpy as np
 from blank_traffic.spec import HOLE, ClaimViolation, Config, ModelError, positive
@@ -289,30 +289,51 @@ class Ring(Chain):
     def time_average_velocity(self, max_steps: int | None = None) -> Fraction:
         """lim L(x, i, t)/t, exactly (Lemma 2.2), as ``spec.time_average_velocity``.
 
-        Brent's cycle detection on the configuration (two states kept, no table of
-        visited ones) finds the period p of the eventually periodic orbit and the total
-        distance r L all particles cover over one period; the limit is r L / (N p).
+        Brent's cycle detection on configurations up to rotation of the ring (two states
+        kept, no table of visited ones): it finds the least p with T^(t+p) x equal to
+        T^t x shifted by s sites on the eventually periodic part, and the total distance
+        D all particles cover over those p steps.  T commutes with the rotation, so every
+        later stretch of p steps covers D again, and the limit is D / (N p).  A free flow
+        repeats up to rotation after one step, not after the L / [v] steps it needs to
+        repeat exactly.  Each candidate is screened by a rotation-invariant fingerprint,
+        then checked exactly (a cyclic string match of gaps and velocities).
         The state itself is left as it was.  ``max_steps`` (>= 1) bounds the search.
         Unlike the spec it does not run further periods to compare the particles one by
         one (Lemma 2.2): the limit follows from the period alone, and the differential
         tests hold it equal to the spec's, which does compare them.  The search is capped
-        so that neither a position nor the running total r L <= N p [v] leaves int64, and by
+        so that neither a position nor the running total D <= N p [v] leaves int64, and by
         default to ``MAX_WORK`` particle updates (a tiny a makes the transient long; pass
         ``max_steps`` to search further).
         """
-        requested = None if max_steps is None else check_whole(max_steps, "max_steps", least=1)
-        if not self.n_particles:
-            raise ModelError("the ring has no particles; the time average velocity needs one")
-        default = max(1, MAX_WORK // (self.n_particles + STEP_COST))
+        period, total, _ = self._period(max_steps)
+        return Fraction(total, self.n_particles * period)
+
+    def default_steps(self) -> int:
+        """The search's default cap: ``MAX_WORK`` particle updates."""
+        return max(1, MAX_WORK // (self.n_particles + STEP_COST))
+
+    def _search_cap(self, max_steps: int | None) -> int:
         u = self.units
         reach = int(self.positions.max()) + self.length
         limit = min(
             (INT64_MAX - reach) // max(1, u.dmax),
             INT64_MAX // (self.n_particles * max(1, u.dmax)),
         )
-        cap = min(default if requested is None else requested, limit)
+        if max_steps is None:
+            return min(self.default_steps(), limit)
+        return min(check_whole(max_steps, "max_steps", least=1), limit)
+
+    def _period(self, max_steps: int | None) -> tuple[int, int, int]:
+        """(p, D, s) of the cycle detection (see ``time_average_velocity``), checked."""
+        if max_steps is not None:
+            check_whole(max_steps, "max_steps", least=1)
+        if not self.n_particles:
+            raise ModelError("the ring has no particles; the time average velocity needs one")
+        u = self.units
+        cap = self._search_cap(max_steps)
+        default = self.default_steps()
         m, k = u.magic()
-        period, total = self.kernels.ring_period(
+        period, total, shift = self.kernels.ring_period(
             self.positions, self.velocities, self.length, u.p, u.q, u.vq, m, k, cap
         )
         if period < 0:
@@ -320,11 +341,45 @@ class Ring(Chain):
                 f"max_steps: the orbit did not repeat within {cap} steps (default "
                 f"impl MAX_WORK // (N + {STEP_COST}) = {default}); pass a larger max_steps"
             )
-        if int(total) % self.length:
+        # the sites are the same set shifted by s, so D = N s (mod L)
+        if (int(total) - self.n_particles * int(shift)) % self.length:
             raise ClaimViolation(
-                f"over a period the particles covered {total}, not a multiple of L"
+                f"over a period the particles covered {total}, not N s = "
+                f"{self.n_particles} * {shift} modulo L"
             )
-        return Fraction(int(total), self.n_particles * int(period))
+        return int(period), int(total), int(shift)
+
+    def cycle(self, max_steps: int | None = None) -> Cycle:
+        """The periodic regime of the orbit up to rotation: ``Cycle(transient, period,
+        shift, distance)``, the least t and p with T^(t + p) x = T^t x shifted by s sites,
+        and the distance D all particles cover in p steps there; the time average
+        velocity is D / (N p) (``Cycle.velocity``).  Runs about twice the steps of
+        ``time_average_velocity``; the state is left as it was."""
+        period, total, shift = self._period(max_steps)
+        u = self.units
+        m, k = u.magic()
+        cap = max(1, self._search_cap(max_steps) - period)
+        transient = self.kernels.ring_transient(
+            self.positions, self.velocities, self.length, u.p, u.q, u.vq, m, k, period, cap
+        )
+        if transient < 0:  # cannot happen: the period was found within the cap
+            raise ClaimViolation("the transient was not found within the period's search")
+        return Cycle(int(transient), period, shift, total, self.n_particles)
+
+
+class Cycle(NamedTuple):
+    """The periodic regime of a ring's orbit, up to rotation (``Ring.cycle``)."""
+
+    transient: int
+    period: int
+    shift: int
+    distance: int
+    particles: int
+
+    @property
+    def velocity(self) -> Fraction:
+        """The time average velocity D / (N p) (Lemma 2.2)."""
+        return Fraction(self.distance, self.particles * self.period)
 
 
 class Line(Chain):
@@ -414,4 +469,4 @@ def check_particles(
         raise gap_error(int(pos[i]), Fraction(int(vel[i]), scale), int(nxt[i]), length)
 
 
-__all__ = ["Chain", "Line", "Ring"]
+__all__ = ["Chain", "Cycle", "Line", "Ring"]
