@@ -1,0 +1,102 @@
+"""The data every engine codes against: a concrete instance, a claim's hypotheses as data,
+the claim itself (its predicate written with the spec), and an engine's result.
+
+An engine never defines a claim: it enumerates (or samples, or encodes) instances within
+the claim's ``Domain`` and evaluates ``Claim.holds`` on them (docs/DESIGN.md, "Claims").
+Verdicts are those of docs/DESIGN.md ("Verdicts of formal checks"): a search that finds
+nothing is ``no-counterexample`` within the domain it names, never ``proved``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Any
+
+from blank_traffic.spec import Config
+
+#: Every verdict an engine may report.
+VERDICTS = (
+    "counterexample",
+    "no-counterexample",
+    "proved",
+    "verified-bounded",
+    "refuted",
+    "unknown",
+)
+
+#: Every engine a claim may name.
+ENGINES = ("exhaustive", "random", "symbolic")
+
+
+def _always(_: object) -> bool:
+    """The default hypothesis: every value is allowed."""
+    return True
+
+
+@dataclass(frozen=True)
+class Instance:
+    """One concrete input of a claim.
+
+    ``config`` is a spec configuration: on the ring it is one period (space-periodic with
+    period ``len(config)``), on the line the window of Z from site 0 (every other site a
+    hole).  ``jam`` is, for jam claims, the jam x[n, m] the claim is about.
+    """
+
+    config: Config
+    a: Fraction
+    v: Fraction
+    boundary: str  # "ring" | "line"
+    jam: tuple[int, int] | None = None
+
+
+@dataclass(frozen=True)
+class Domain:
+    """A claim's hypotheses as data: which boundaries, which a and v (defaults searched and
+    the hypotheses on them), how many sites by default (quick tier), whether each instance
+    carries a jam (one instance per jam of the configuration), and further hypotheses."""
+
+    boundaries: tuple[str, ...]
+    a_values: tuple[Fraction, ...]
+    v_values: tuple[Fraction, ...]
+    max_sites: int
+    a_ok: Callable[[Fraction], bool] = _always
+    v_ok: Callable[[Fraction], bool] = _always
+    jam_claim: bool = False
+    instance_ok: Callable[[Instance], bool] = _always
+
+
+@dataclass(frozen=True)
+class Claim:
+    """A statement of the paper (or a user's conjecture) on one concrete instance.
+
+    ``sentence`` is quoted from the paper; ``finite_form`` says how an infinite statement is
+    read on finitely many sites; ``holds`` is the predicate, written with the spec only;
+    ``symbolic`` names the proofs checks (proofs/checks.py) that decide it; ``batch`` is an
+    optional vectorised fast path, tested against ``holds``.
+    """
+
+    id: str
+    label: str
+    sentence: str
+    finite_form: str
+    domain: Domain
+    holds: Callable[[Instance], bool]
+    engines: tuple[str, ...]
+    symbolic: tuple[str, ...] = ()
+    batch: Callable[..., Any] | None = None
+
+
+@dataclass(frozen=True)
+class Result:
+    """What one engine found for one claim: the verdict, the domain searched (human text),
+    how many instances it examined, how long it took, and the (minimal) counterexample."""
+
+    claim: str
+    engine: str
+    verdict: str
+    domain: str
+    instances: int
+    seconds: float
+    counterexample: Instance | None
