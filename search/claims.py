@@ -49,6 +49,10 @@ class Instance:
     v: Fraction
     boundary: str  # "ring" | "line"
     jam: tuple[int, int] | None = None
+    #: Signed claims only (Section 1 before the restriction to x_i >= 0): the particles as
+    #: (site, velocity) pairs sorted by site, as spec.signed_step takes them; ``config`` is
+    #: then the empty tuple.
+    particles: tuple[tuple[int, Fraction], ...] | None = None
 
 
 @dataclass(frozen=True)
@@ -65,6 +69,11 @@ class Domain:
     v_ok: Callable[[Fraction], bool] = _always
     jam_claim: bool = False
     instance_ok: Callable[[Instance], bool] = _always
+    #: Signed claims: instances carry ``particles`` (signed velocities), not ``config``.
+    signed: bool = False
+    #: Claims about one construction of the paper: the instances for given (a, v), listed
+    #: instead of enumerated (every engine evaluates exactly these).
+    construction: Callable[[Fraction, Fraction], tuple[Instance, ...]] | None = None
 
 
 @dataclass(frozen=True)
