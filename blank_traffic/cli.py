@@ -10,6 +10,7 @@ from collections.abc import Callable, Sequence
 from blank_traffic.extras import require
 from blank_traffic.output import set_command
 from blank_traffic.proofs.cli import register as register_prove
+from blank_traffic.search.cli import register as register_search
 from blank_traffic.spec import HOLE, ModelError, orbit, parse, render
 
 
@@ -70,6 +71,7 @@ def build_parser() -> argparse.ArgumentParser:
 #: Further sub-commands: (name, function that fills its parser and sets ``run``).
 EXTENSIONS: list[tuple[str, Callable[[argparse.ArgumentParser], None]]] = [
     ("prove", register_prove),
+    ("search", register_search),
 ]
 
 

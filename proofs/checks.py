@@ -41,6 +41,23 @@ def window_bound(lengths: dict[int, int]) -> str:
     return "windows " + ", ".join(parts)
 
 
+def theorem_bounds(lengths: dict[int, int]) -> dict:
+    """The structured bound of a Theorem 2.1 check: window sites per w = ceil(1/a)."""
+    return {
+        "window_sites": {str(w): n for w, n in sorted(lengths.items())},
+        "w_range": [min(lengths), max(lengths)],
+        "v_values": ["1"],
+    }
+
+
+def locality(particles: tuple[int, int] | None, v_values: tuple[int, ...] = (1, 2, 3)) -> dict:
+    """The structured bound of a check by locality: windows of ``particles`` particles."""
+    out: dict = {"by_locality": True, "v_values": [str(v) for v in v_values]}
+    if particles is not None:
+        out["particles"] = list(particles)
+    return out
+
+
 def vel_lim_check(
     ident: str,
     label: str,
@@ -58,6 +75,12 @@ def vel_lim_check(
         domain,
         f"2-{sizes} particles, t <= {steps}",
         dynamics.vel_lim(vs, corrected=corrected, sizes=sizes, steps=steps, w_max=w_max),
+        {
+            "particles": [2, sizes],
+            "steps": steps,
+            "v_values": [str(v) for v in vs],
+            "w_range": [1, w_max],
+        },
     )
 
 
@@ -107,6 +130,7 @@ CHECKS: tuple[Check, ...] = (
         "configurations on Z, real velocities in [0, v], real a > 0, v in {1, 2, 3}",
         f"{Z}: windows of 1-3 particles, sites symbolic",
         dynamics.adm_preservation,
+        locality((1, 3)),
     ),
     Check(
         "order-and-collision",
@@ -114,6 +138,7 @@ CHECKS: tuple[Check, ...] = (
         "admissible configurations on Z, real velocities in [0, v], v in {1, 2, 3}",
         f"{Z}: pairs of neighbours, sites symbolic",
         dynamics.order_and_collision,
+        locality((2, 2)),
     ),
     *(
         Check(
@@ -122,6 +147,7 @@ CHECKS: tuple[Check, ...] = (
             f"signed configurations on Z, {reading} reading, real a > 0, v in {{1, 2, 3}}",
             f"{Z}: windows of 1-4 particles, sites symbolic",
             dynamics.signed_adm_preservation(reading),
+            locality((1, 4)),
         )
         for reading in ("literal", "figure")
     ),
@@ -132,6 +158,7 @@ CHECKS: tuple[Check, ...] = (
             f"signed configurations on Z, {reading} reading, real a > 0, v in {{1, 2, 3}}",
             f"{Z}: pairs of neighbours, sites symbolic",
             dynamics.signed_collision(reading),
+            locality((2, 2)),
         )
         for reading in ("literal", "figure")
     ),
@@ -141,6 +168,7 @@ CHECKS: tuple[Check, ...] = (
         "configurations on Z, segments [-n, m], real a > 0, v in {1, 2, 3}",
         f"{Z}: pair lemmas; cross-check on windows of 1-{MASS_WINDOW} particles",
         dynamics.mass_conservation(2, MASS_WINDOW),
+        locality((1, MASS_WINDOW)),
     ),
     Check(
         "mass-conservation:sharp",
@@ -148,6 +176,7 @@ CHECKS: tuple[Check, ...] = (
         "configurations on Z (nonnegative velocities), real a > 0, v in {1, 2, 3}",
         f"{Z}: pair lemmas; cross-check on windows of 1-{MASS_WINDOW} particles; 1 attained",
         sharp_mass,
+        locality((1, MASS_WINDOW)),
     ),
     Check(
         "mass-conservation:signed",
@@ -155,6 +184,7 @@ CHECKS: tuple[Check, ...] = (
         "signed configurations, figure reading, segments [lo, hi], real a > 0, v in {1, 2, 3}",
         f"windows of 1-{SIGNED_MASS_WINDOW} particles, sites symbolic; 2 attained",
         signed_mass,
+        {"particles": [1, SIGNED_MASS_WINDOW], "v_values": ["1", "2", "3"]},
     ),
     vel_lim_check(
         "vel-lim",
@@ -192,6 +222,7 @@ CHECKS: tuple[Check, ...] = (
         "jams ending a line window, v = 1, real velocities, real a in [1/4, 1]",
         window_bound(THEOREM_SEARCH),
         lifetimes.theorem_2_1(THEOREM_SEARCH),
+        theorem_bounds(THEOREM_SEARCH),
     ),
     Check(
         "thm-2.1:a<1",
@@ -199,6 +230,7 @@ CHECKS: tuple[Check, ...] = (
         "jams ending a line window, v = 1, real velocities, real a in [1/4, 1)",
         window_bound(THEOREM_SEARCH_BELOW_1),
         lifetimes.theorem_2_1(THEOREM_SEARCH_BELOW_1),
+        theorem_bounds(THEOREM_SEARCH_BELOW_1),
     ),
     Check(
         "thm-2.1:a<1/2",
@@ -206,6 +238,7 @@ CHECKS: tuple[Check, ...] = (
         "jams ending a line window, v = 1, real velocities, real a in [1/4, 1/2)",
         window_bound(THEOREM_SEARCH_BELOW_HALF),
         lifetimes.theorem_2_1(THEOREM_SEARCH_BELOW_HALF),
+        theorem_bounds(THEOREM_SEARCH_BELOW_HALF),
     ),
     Check(
         "thm-2.1-corrected",
@@ -213,6 +246,7 @@ CHECKS: tuple[Check, ...] = (
         "jams ending a line window, v = 1, real velocities, real a in [1/5, 1]",
         window_bound(CORRECTED),
         lifetimes.theorem_2_1(CORRECTED, claim="corrected", nice=False),
+        theorem_bounds(CORRECTED),
     ),
     Check(
         "thm-2.1-shifted-cond",
@@ -220,6 +254,7 @@ CHECKS: tuple[Check, ...] = (
         "jams ending a line window, v = 1, real velocities, real a in [1/2, 1]",
         window_bound(SHIFTED),
         lifetimes.theorem_2_1(SHIFTED, claim="shifted", nice=False),
+        theorem_bounds(SHIFTED),
     ),
     Check(
         "thm-2.1-shifted-cond:a<1/2",
@@ -227,6 +262,7 @@ CHECKS: tuple[Check, ...] = (
         "jams ending a line window, v = 1, real velocities, real a in [1/4, 1/2)",
         window_bound(SHIFTED_BELOW_HALF),
         lifetimes.theorem_2_1(SHIFTED_BELOW_HALF, claim="shifted"),
+        theorem_bounds(SHIFTED_BELOW_HALF),
     ),
     Check(
         "num-part",
@@ -234,6 +270,7 @@ CHECKS: tuple[Check, ...] = (
         "segments x[k, m] with m a jam's leader, integers N >= 0, w >= 1, real a > 0",
         "none",
         algebra.num_part,
+        {"symbolic_integers": True},
     ),
     Check(
         "fd-branches",
@@ -241,6 +278,7 @@ CHECKS: tuple[Check, ...] = (
         "real v > 0, w >= 1",
         "none",
         algebra.fd_branches,
+        {"symbolic_integers": True},
     ),
     Check(
         "thm-4.1-count",
@@ -248,6 +286,7 @@ CHECKS: tuple[Check, ...] = (
         "basins of jams led by a particle of velocity 0, integers w, M >= 1",
         "none",
         algebra.theorem_4_1_count,
+        {"symbolic_integers": True},
     ),
 )
 

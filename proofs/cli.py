@@ -25,7 +25,8 @@ def run_check(check: Check, timeout: float) -> Record:
     from .verdicts import REFUTED, Budget
 
     start = time.monotonic()
-    outcome = check.run(Budget(timeout))
+    budget = Budget(timeout)
+    outcome = check.run(budget)
     seconds = round(time.monotonic() - start, 2)
     if outcome.verdict == REFUTED:
         if outcome.counterexample is None or check.id not in REPLAYS:
@@ -41,6 +42,7 @@ def run_check(check: Check, timeout: float) -> Record:
         "verdict": outcome.verdict,
         "bound": check.bound,
         "seconds": seconds,
+        "queries": budget.queries,
         "counterexample": outcome.counterexample,
     }
 

@@ -36,6 +36,9 @@ class Check:
     domain: str
     bound: str
     run: Callable[[Budget], Outcome] = field(repr=False)
+    #: The bound as structured data for the manifest (proofs/manifest.schema.json, "bounds"):
+    #: window sizes, particles, steps, v values, range of w = ceil(1/a).
+    bounds: dict[str, Any] = field(default_factory=dict)
 
 
 class Budget:
@@ -43,6 +46,7 @@ class Budget:
 
     def __init__(self, seconds: float) -> None:
         self.deadline = time.monotonic() + seconds
+        self.queries = 0  # solver queries run so far (the manifest records them)
 
     def remaining_ms(self) -> int:
         return max(1, int((self.deadline - time.monotonic()) * 1000))
@@ -57,6 +61,7 @@ def solve(
     """Check ``facts`` for satisfiability: (sat, model), (unsat, None) or (unknown, None)."""
     if budget.expired():
         return z3.unknown, None
+    budget.queries += 1
     solver = z3.Solver()
     solver.set(timeout=budget.remaining_ms())
     solver.add(*facts)

@@ -71,9 +71,9 @@ class Domain:
     instance_ok: Callable[[Instance], bool] = _always
     #: Signed claims: instances carry ``particles`` (signed velocities), not ``config``.
     signed: bool = False
-    #: Claims about one construction of the paper: the instances for given (a, v), listed
-    #: instead of enumerated (every engine evaluates exactly these).
-    construction: Callable[[Fraction, Fraction], tuple[Instance, ...]] | None = None
+    #: Claims about one construction of the paper: the instances for given (a, v, max_sites),
+    #: listed instead of enumerated (every engine evaluates exactly these).
+    construction: Callable[[Fraction, Fraction, int], tuple[Instance, ...]] | None = None
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,309 @@
+"""blank-traffic search: hunt a counterexample to a claim of the paper, or to your own.
+
+Examples:
+  blank-traffic search --list
+  blank-traffic search thm-2.1 --max-sites 5 --a 1/2,1/3
+  blank-traffic search fd --engine random --budget 30 --json fd.json
+  blank-traffic search --claim my_module:my_claim --max-sites 6
+
+A claim is decided by an engine: exhaustive (every admissible instance up to --max-sites
+sites, velocities on the grid of multiples of 1/q, q the denominator of a), random
+(Hypothesis, seeded, shrunk) or symbolic (the z3/sympy checks of blank-traffic prove).
+The verdict is printed with the minimal counterexample in the paper's notation and the
+command that replays it; a search that finds nothing says in which domain.  Exit status:
+0 no counterexample, 1 counterexample (or refuted), 3 unknown (out of time), 2 bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import math
+import shlex
+import sys
+import textwrap
+from fractions import Fraction
+from typing import TYPE_CHECKING, Any
+
+from blank_traffic.spec import ModelError, positive
+
+if TYPE_CHECKING:
+    from .claims import Claim, Instance, Result
+
+WIDTH = 100
+
+
+def parse_values(text: str | None, option: str) -> tuple[Fraction, ...] | None:
+    """A comma-separated list of positive rationals, e.g. "1/2,1/3"."""
+    if text is None:
+        return None
+    parts = [p.strip() for p in text.split(",")]
+    if not all(parts):
+        raise ModelError(f"{option}: give positive rationals separated by commas, e.g. 1/2,1/3")
+    out = []
+    for p in parts:
+        try:
+            out.append(positive(p, option))
+        except ModelError as err:
+            raise ModelError(f"{option}: {err}") from None
+    return tuple(out)
+
+
+def check_budget(value: float | None, option: str = "--budget") -> float | None:
+    """A positive, finite number of seconds (inf, nan and 1e309 are refused)."""
+    if value is None:
+        return None
+    if not math.isfinite(value) or value <= 0:
+        raise ModelError(f"{option} must be a positive finite number of seconds, got {value}")
+    return value
+
+
+def user_claim(spec_text: str, max_sites: int | None) -> Claim:
+    """``module:name``: a Claim, or a plain function of one Instance returning a bool (then
+    on rings and lines, a in {1/2, 1/3, 1}, v = 1, up to 6 sites)."""
+    from .claims import Claim, Domain
+
+    module_name, sep, name = spec_text.partition(":")
+    if not sep or not module_name or not name:
+        raise ModelError(f"--claim: expected MODULE:NAME, e.g. my_module:my_claim, got {spec_text!r}")
+    if "" not in sys.path:
+        sys.path.insert(0, "")
+    try:
+        module = importlib.import_module(module_name)
+    except ImportError as err:
+        raise ModelError(f"--claim: cannot import {module_name} ({err})") from None
+    target = getattr(module, name, None)
+    if isinstance(target, Claim):
+        return target
+    if not callable(target):
+        raise ModelError(f"--claim: {module_name} has no function or Claim named {name}")
+    doc = (target.__doc__ or "").strip().splitlines()
+    return Claim(
+        id=f"{module_name}:{name}",
+        label="user claim",
+        sentence=doc[0] if doc else name,
+        finite_form="rings (one period) and line windows from site 0",
+        domain=Domain(
+            ("ring", "line"),
+            (Fraction(1, 2), Fraction(1, 3), Fraction(1)),
+            (Fraction(1),),
+            6 if max_sites is None else max_sites,
+        ),
+        holds=target,
+        engines=("exhaustive", "random"),
+    )
+
+
+def find_claim(args: argparse.Namespace) -> Claim:
+    from .registry import BY_ID
+
+    if args.claim_ref is not None:
+        return user_claim(args.claim_ref, args.max_sites)
+    if args.claim is None:
+        raise ModelError("search needs a CLAIM (see blank-traffic search --list) or --claim MODULE:NAME")
+    if args.claim not in BY_ID:
+        raise ModelError(f"no claim named {args.claim}; blank-traffic search --list shows them all")
+    return BY_ID[args.claim]
+
+
+def replay_steps(inst: Instance) -> int:
+    """Enough steps to see the claim fail: a jam's whole life, a ring's way into its cycle."""
+    from blank_traffic.spec import lifetime, step
+
+    if inst.jam is not None:
+        return (lifetime(inst.config, inst.jam[0], inst.jam[1], inst.a, inst.v) or 0) + 1
+    if inst.particles is not None:
+        return math.ceil(inst.v / inst.a) + 1
+    if inst.boundary == "ring":
+        seen, x = set(), inst.config
+        while x not in seen:
+            seen.add(x)
+            x = step(x, inst.a, inst.v, "ring")
+        return len(seen)
+    return 2 * len(inst.config) + 2
+
+
+def notation(inst: Instance) -> str:
+    """The instance in the paper's notation."""
+    from blank_traffic.spec import render, render_signed
+
+    if inst.particles is not None:
+        return render_signed(inst.particles, inst.a, sep=" ")
+    return render(inst.config, inst.a, sep=" ")
+
+
+def describe_instance(inst: Instance) -> str:
+    parts = [f"a = {inst.a}", f"v = {inst.v}", inst.boundary]
+    if inst.jam is not None:
+        parts.append(f"jam x[{inst.jam[0]}, {inst.jam[1]}]")
+    return f"{notation(inst)}   ({', '.join(parts)})"
+
+
+def replay_command(inst: Instance, reading: str | None = None) -> str:
+    """The one command that shows the counterexample's orbit."""
+    words = ["blank-traffic", "simulate", notation(inst), "--a", str(inst.a), "--v", str(inst.v)]
+    if inst.particles is not None:
+        words += ["--signed", "--reading", reading or "figure"]
+    else:
+        words += ["--boundary", inst.boundary]
+    words += ["--steps", str(replay_steps(inst))]
+    if inst.jam is not None:
+        words.append("--jams")
+    return shlex.join(words)
+
+
+def reading_of(claim: Claim) -> str | None:
+    return claim.id.rsplit(":", 1)[-1] if claim.domain.signed and ":" in claim.id else None
+
+
+def instance_json(inst: Instance | None, claim: Claim) -> dict[str, Any] | None:
+    """A counterexample as JSON: the paper's notation, exact parameters as "p/q" strings."""
+    if inst is None:
+        return None
+    out: dict[str, Any] = {
+        "config": notation(inst),
+        "a": str(inst.a),
+        "v": str(inst.v),
+        "boundary": inst.boundary,
+    }
+    if inst.jam is not None:
+        out["jam"] = [inst.jam[0], inst.jam[1]]
+    if inst.particles is not None:
+        out["particles"] = [[i, str(z)] for i, z in inst.particles]
+    out["replay"] = replay_command(inst, reading_of(claim))
+    return out
+
+
+def result_json(result: Result, claim: Claim) -> dict[str, Any]:
+    return {
+        "claim": result.claim,
+        "label": claim.label,
+        "engine": result.engine,
+        "verdict": result.verdict,
+        "domain": result.domain,
+        "instances": result.instances,
+        "seconds": result.seconds,
+        "counterexample": instance_json(result.counterexample, claim),
+    }
+
+
+def report(result: Result, claim: Claim) -> list[str]:
+    """The lines printed for one result."""
+    wrap = textwrap.TextWrapper(width=WIDTH, subsequent_indent="    ")
+    lines = [f"claim    {claim.id}: {claim.label}", f"engine   {result.engine}"]
+    lines += wrap.wrap(f"domain   {result.domain}")
+    noun = "solver queries" if result.engine == "symbolic" else "instances"
+    if result.verdict == "no-counterexample":
+        verdict = f"no counterexample in this domain ({result.instances} {noun})"
+    else:
+        verdict = result.verdict
+    lines.append(f"verdict  {verdict}")
+    lines.append(f"{noun} {result.instances}, {result.seconds:.2f} s")
+    if result.counterexample is not None:
+        lines.append(f"counterexample  {describe_instance(result.counterexample)}")
+        lines.append(f"replay   {replay_command(result.counterexample, reading_of(claim))}")
+    return lines
+
+
+EXIT = {"counterexample": 1, "refuted": 1, "unknown": 3}
+
+
+def list_lines() -> list[str]:
+    """``search --list``: id, label, engines, the sentence."""
+    from .registry import CLAIMS
+
+    out = []
+    wrap = textwrap.TextWrapper(width=WIDTH, initial_indent="    ", subsequent_indent="    ")
+    for c in CLAIMS:
+        out.append(f"{c.id}  [{', '.join(c.engines)}]")
+        out += wrap.wrap(c.label)
+        out += wrap.wrap(f'"{c.sentence}"')
+    return out
+
+
+def cmd_search(args: argparse.Namespace) -> int:
+    from blank_traffic.output import check_writable, provenance, write_json
+
+    if args.list:
+        for line in list_lines():
+            print(line)
+        return 0
+    if args.write_claims is not None:
+        from .docs import write_claims
+
+        check_writable(args.write_claims, "--write-claims")
+        write_claims(args.write_claims)
+        return 0
+    if args.all:
+        from .manifest import run_tier
+
+        if args.json:
+            check_writable(args.json, "--json")
+        return run_tier(args.tier, check=args.check_manifest, json_path=args.json, scheduler=args.scheduler)
+    budget = check_budget(args.budget)
+    a_values = parse_values(args.a, "--a")
+    v_values = parse_values(args.v, "--v")
+    if args.max_sites is not None and args.max_sites < 1:
+        raise ModelError(f"--max-sites must be at least 1, got {args.max_sites}")
+    if args.json:
+        check_writable(args.json, "--json")
+    if args.scheduler is not None:
+        from blank_traffic.sweep import check_scheduler
+
+        check_scheduler(args.scheduler)
+    claim = find_claim(args)
+    from .engines import run
+
+    engine = args.engine or claim.engines[0]
+    result = run(
+        claim,
+        engine,
+        max_sites=args.max_sites,
+        a_values=a_values,
+        v_values=v_values,
+        budget=budget,
+        scheduler=args.scheduler,
+        seed=args.seed,
+        **({} if args.examples is None else {"examples": args.examples}),
+    )
+    for line in report(result, claim):
+        print(line)
+    if args.json:
+        write_json(args.json, {"provenance": provenance(), "result": result_json(result, claim)})
+    return EXIT.get(result.verdict, 0)
+
+
+def register(parser: argparse.ArgumentParser) -> None:
+    """Fill the ``search`` sub-command's parser."""
+    parser.description = __doc__
+    parser.formatter_class = argparse.RawDescriptionHelpFormatter
+    parser.add_argument("claim", nargs="?", metavar="CLAIM", help="a claim id (see --list)")
+    parser.add_argument("--list", action="store_true", help="list every claim: id, engines, label, sentence")
+    parser.add_argument(
+        "--claim",
+        dest="claim_ref",
+        metavar="MODULE:NAME",
+        help="your own claim: a function of one Instance returning a bool, or a Claim",
+    )
+    parser.add_argument(
+        "--engine", choices=["exhaustive", "random", "symbolic"], help="engine (default: the claim's first)"
+    )
+    parser.add_argument("--max-sites", type=int, metavar="N", help="largest configuration searched")
+    parser.add_argument("--a", metavar="LIST", help="accelerations searched, e.g. 1/2,1/3")
+    parser.add_argument("--v", metavar="LIST", help="maximal velocities searched, e.g. 1,2")
+    parser.add_argument("--budget", type=float, metavar="SECONDS", help="time limit; out of time is 'unknown'")
+    parser.add_argument("--json", metavar="FILE", help="write the result with provenance as JSON")
+    parser.add_argument(
+        "--scheduler", metavar="ADDRESS", help="run exhaustive shards on a Dask cluster, e.g. tcp://host:8786"
+    )
+    parser.add_argument("--seed", type=int, default=20050411, help="seed of the random engine")
+    parser.add_argument("--examples", type=int, metavar="N", help="examples of the random engine (default 300)")
+    parser.add_argument(
+        "--all", action="store_true", help="run every claim with every search engine (see --tier)"
+    )
+    parser.add_argument("--tier", choices=["quick", "full"], default="quick", help="bounds of --all")
+    parser.add_argument(
+        "--check-manifest", action="store_true", help="with --all: fail when a result differs from proofs/manifest.json"
+    )
+    parser.add_argument("--write-claims", metavar="FILE", help="write docs/CLAIMS.md from the registry")
+    parser.set_defaults(run=cmd_search)

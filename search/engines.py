@@ -1,0 +1,391 @@
+"""Deciding a claim with one engine (issue 8, section 2): ``run(claim, engine, ...)``.
+
+- ``exhaustive``: every instance of the domain up to a size, on the batch engine
+  (``search.exhaustive``); claims about one construction (``Domain.construction``) and signed
+  claims (``search.signed``) are evaluated here on every listed instance, in the order fewest
+  sites, fewest particles, lexicographic, stopping at the first (hence minimal) failure.
+- ``random``: Hypothesis with the project's strategies (blank_traffic.strategies), seeded,
+  shrinking to a minimal counterexample; reproducible for a given seed.
+- ``symbolic``: the z3/sympy checks of proofs/checks.py that encode the claim.
+
+Every counterexample is replayed through the claim's predicate (written with the spec) before
+it is reported; a search out of time is ``unknown``; a search that finds nothing is
+``no-counterexample`` in the domain it names, never ``proved``.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass, field, replace
+from fractions import Fraction
+from typing import Any
+
+from blank_traffic.spec import HOLE, Config, ModelError, is_admissible, jams, n_particles
+
+from .claims import ENGINES, Claim, Instance, Result
+
+NO_CX = "no-counterexample"
+CX = "counterexample"
+
+#: The random engine's defaults: examples per run and the seed.
+RANDOM_EXAMPLES = 300
+RANDOM_SEED = 20050411  # the paper's date, April 11, 2005
+
+
+@dataclass
+class Budget:
+    """Seconds left for one search (None: no limit)."""
+
+    seconds: float | None
+    start: float = field(default_factory=time.monotonic)
+
+    def expired(self) -> bool:
+        return self.seconds is not None and time.monotonic() - self.start >= self.seconds
+
+
+class OutOfTime(Exception):
+    """The budget ran out (the verdict is then ``unknown``)."""
+
+
+def instance_key(inst: Instance) -> tuple[Any, ...]:
+    """The order of minimal counterexamples: fewest sites, fewest particles, lexicographic
+    (a hole, -1, before every velocity), then a, v, boundary and jam."""
+    if inst.particles is not None:
+        span = inst.particles[-1][0] - inst.particles[0][0] + 1 if inst.particles else 0
+        return (span, len(inst.particles), inst.particles, inst.a, inst.v, inst.boundary)
+    count = n_particles(inst.config, 0, len(inst.config) - 1)
+    return (len(inst.config), count, inst.config, inst.a, inst.v, inst.boundary, inst.jam or ())
+
+
+def parameters(
+    claim: Claim,
+    a_values: Iterable[Fraction] | None,
+    v_values: Iterable[Fraction] | None,
+) -> tuple[tuple[Fraction, ...], tuple[Fraction, ...]]:
+    """The a and v searched: the given ones (checked against the claim's hypotheses) or the
+    domain's defaults."""
+    dom = claim.domain
+    avals = tuple(dom.a_values if a_values is None else a_values)
+    vvals = tuple(dom.v_values if v_values is None else v_values)
+    for a in avals:
+        if not dom.a_ok(a):
+            raise ModelError(f"--a {a}: outside the hypotheses of {claim.id} ({claim.label})")
+    for v in vvals:
+        if not dom.v_ok(v):
+            raise ModelError(f"--v {v}: outside the hypotheses of {claim.id} ({claim.label})")
+    return avals, vvals
+
+
+def describe(
+    claim: Claim, engine: str, max_sites: int, avals: tuple[Fraction, ...], vvals: tuple[Fraction, ...]
+) -> str:
+    """The domain searched, as text."""
+    dom = claim.domain
+    a_text = ", ".join(str(a) for a in avals)
+    v_text = ", ".join(str(v) for v in vvals)
+    params = f"a in {{{a_text}}}, v in {{{v_text}}}"
+    if dom.construction is not None:
+        what = f"the construction's instances up to {max_sites} sites"
+    elif dom.signed:
+        what = f"signed configurations of <= {max_sites} particles within {2 * max_sites} sites"
+    else:
+        what = f"{' and '.join(dom.boundaries)} configurations of <= {max_sites} sites"
+        if dom.jam_claim:
+            what += ", every jam"
+    if engine == "exhaustive":
+        return f"every {what}, velocities k/q in [0, v] (q the denominator of a), {params}"
+    return f"random {what} (blank_traffic.strategies), {params}"
+
+
+def replayed(claim: Claim, inst: Instance) -> Instance:
+    """``inst``, after the spec confirms it refutes the claim."""
+    if claim.holds(inst):
+        raise AssertionError(
+            f"{claim.id}: the engine reported a counterexample the spec does not confirm: {inst}"
+        )
+    return inst
+
+
+# --- listed instances (constructions, signed configurations) ---------------------------------
+
+
+def listed_instances(
+    claim: Claim, max_sites: int, avals: tuple[Fraction, ...], vvals: tuple[Fraction, ...]
+) -> list[Instance]:
+    """Every instance of a construction or signed claim, sorted by ``instance_key``."""
+    dom = claim.domain
+    out: list[Instance] = []
+    for a in avals:
+        for v in vvals:
+            if dom.construction is not None:
+                out.extend(dom.construction(a, v, max_sites))
+            elif dom.signed:
+                from .signed import signed_configs
+
+                out.extend(
+                    Instance((), a, v, "line", None, p) for p in signed_configs(a, v, max_sites)
+                )
+    return sorted((i for i in out if dom.instance_ok(i)), key=instance_key)
+
+
+def search_listed(
+    claim: Claim,
+    max_sites: int,
+    avals: tuple[Fraction, ...],
+    vvals: tuple[Fraction, ...],
+    budget: Budget,
+) -> Result:
+    """Evaluate the listed instances in order; the first failure is the minimal one."""
+    from blank_traffic.progress import Progress
+
+    start = time.monotonic()
+    instances = listed_instances(claim, max_sites, avals, vvals)
+    domain = describe(claim, "exhaustive", max_sites, avals, vvals)
+    count = 0
+    with Progress(len(instances), f"search {claim.id}") as bar:
+        for inst in instances:
+            if budget.expired():
+                return Result(claim.id, "exhaustive", "unknown", domain, count, elapsed(start), None)
+            count += 1
+            bar.update()
+            if not claim.holds(inst):
+                return Result(
+                    claim.id, "exhaustive", CX, domain, count, elapsed(start), replayed(claim, inst)
+                )
+    return Result(claim.id, "exhaustive", NO_CX, domain, count, elapsed(start), None)
+
+
+def elapsed(start: float) -> float:
+    return round(time.monotonic() - start, 3)
+
+
+# --- exhaustive ------------------------------------------------------------------------------
+
+
+def search_exhaustive(
+    claim: Claim,
+    max_sites: int,
+    avals: tuple[Fraction, ...],
+    vvals: tuple[Fraction, ...],
+    budget: Budget,
+    scheduler: str | None,
+) -> Result:
+    """The exhaustive engine: listed instances here, enumerated ones on the batch engine."""
+    if claim.domain.construction is not None or claim.domain.signed:
+        return search_listed(claim, max_sites, avals, vvals, budget)
+    try:
+        from . import exhaustive
+    except ImportError as err:  # pragma: no cover - until the engine lands
+        raise ModelError(f"the exhaustive engine is not available here ({err})") from None
+    result = exhaustive.search(claim, max_sites, avals, vvals, scheduler=scheduler, budget=budget.seconds)
+    if result.counterexample is not None:
+        replayed(claim, result.counterexample)
+    return result
+
+
+# --- random ----------------------------------------------------------------------------------
+
+
+def random_instances(
+    claim: Claim, max_sites: int, avals: tuple[Fraction, ...], vvals: tuple[Fraction, ...]
+) -> Any:
+    """The Hypothesis strategy of the claim's instances."""
+    from hypothesis import assume
+    from hypothesis import strategies as st
+
+    from blank_traffic.strategies import admissible_configs
+
+    dom = claim.domain
+
+    @st.composite
+    def build(draw: st.DrawFn) -> Instance:
+        a = draw(st.sampled_from(avals))
+        v = draw(st.sampled_from(vvals))
+        if dom.construction is not None or dom.signed:
+            listed = listed_instances(claim, max_sites, (a,), (v,))
+            assume(bool(listed))
+            return draw(st.sampled_from(listed))
+        boundary = draw(st.sampled_from(dom.boundaries))
+        x = draw(admissible_configs(a, v, boundary, 1, max_sites, a.denominator))
+        jam = None
+        if dom.jam_claim:
+            found = jams(x, boundary)
+            assume(bool(found))
+            jam = draw(st.sampled_from(found))
+        inst = Instance(x, a, v, boundary, jam)
+        assume(dom.instance_ok(inst))
+        return inst
+
+    return build()
+
+
+def search_random(
+    claim: Claim,
+    max_sites: int,
+    avals: tuple[Fraction, ...],
+    vvals: tuple[Fraction, ...],
+    budget: Budget,
+    examples: int = RANDOM_EXAMPLES,
+    seed: int = RANDOM_SEED,
+) -> Result:
+    """Hypothesis ``find``: the first failing instance, shrunk; seeded, no example database."""
+    import random as stdlib_random
+
+    from hypothesis import HealthCheck, find, settings
+    from hypothesis.errors import NoSuchExample, Unsatisfiable
+
+    start = time.monotonic()
+    domain = describe(claim, "random", max_sites, avals, vvals) + f", {examples} examples, seed {seed}"
+    count = 0
+
+    def fails(inst: Instance) -> bool:
+        nonlocal count
+        if budget.expired():
+            raise OutOfTime
+        count += 1
+        return not claim.holds(inst)
+
+    options = settings(
+        max_examples=examples,
+        database=None,
+        deadline=None,
+        suppress_health_check=list(HealthCheck),
+    )
+    try:
+        found = find(
+            random_instances(claim, max_sites, avals, vvals),
+            fails,
+            settings=options,
+            random=stdlib_random.Random(seed),
+        )
+    except NoSuchExample:
+        return Result(claim.id, "random", NO_CX, domain, count, elapsed(start), None)
+    except (OutOfTime, Unsatisfiable):
+        return Result(claim.id, "random", "unknown", domain, count, elapsed(start), None)
+    smallest = shrink(claim, replayed(claim, found))
+    return Result(claim.id, "random", CX, domain, count, elapsed(start), replayed(claim, smallest))
+
+
+def smaller(inst: Instance) -> Iterator[Config]:
+    """Configurations one edit away: a site removed, a particle made a hole, a velocity set
+    to 0."""
+    x = inst.config
+    for i in range(len(x)):
+        if len(x) > 1:
+            yield x[:i] + x[i + 1 :]
+        if x[i] >= 0:
+            yield x[:i] + (HOLE,) + x[i + 1 :]
+            if x[i] > 0:
+                yield x[:i] + (Fraction(0),) + x[i + 1 :]
+
+
+def shrink(claim: Claim, inst: Instance) -> Instance:
+    """Hypothesis shrinks the draws, not the configuration; finish greedily: while some
+    configuration one edit away (``smaller``) still fails, within the domain and with a jam
+    where the claim needs one, move to the least of them (``instance_key``)."""
+    if inst.particles is not None or claim.domain.construction is not None:
+        return inst
+    dom = claim.domain
+    while True:
+        failing = []
+        for y in smaller(inst):
+            if not is_admissible(y, inst.v, inst.boundary):
+                continue
+            for jam in jams(y, inst.boundary) if dom.jam_claim else [None]:
+                cand = Instance(y, inst.a, inst.v, inst.boundary, jam)
+                if dom.instance_ok(cand) and not claim.holds(cand):
+                    failing.append(cand)
+        if not failing:
+            return inst
+        inst = min(failing, key=instance_key)
+
+
+# --- symbolic --------------------------------------------------------------------------------
+
+
+def as_instance(cx: dict[str, Any]) -> Instance:
+    """A proofs counterexample (proofs/replay.py) as an Instance."""
+    from blank_traffic.spec import parse
+
+    a, v = Fraction(cx["a"]), Fraction(cx["v"])
+    jam = tuple(cx["jam"]) if "jam" in cx else None
+    if isinstance(cx["config"], list):
+        particles = tuple((int(i), Fraction(z)) for i, z in cx["config"])
+        return Instance((), a, v, cx["boundary"], None, particles)
+    return Instance(parse(cx["config"], a), a, v, cx["boundary"], jam)  # type: ignore[arg-type]
+
+
+def search_symbolic(claim: Claim, budget: Budget) -> tuple[Result, list[dict[str, Any]]]:
+    """Run the claim's proofs checks; the combined verdict and one record per check."""
+    from blank_traffic.proofs.checks import BY_ID
+    from blank_traffic.proofs.cli import run_check
+
+    start = time.monotonic()
+    records = []
+    for ident in claim.symbolic:
+        remaining = 300.0 if budget.seconds is None else budget.seconds - (time.monotonic() - budget.start)
+        records.append(run_check(BY_ID[ident], max(remaining, 0.001)))
+    verdicts = [r["verdict"] for r in records]
+    refuted = [r for r in records if r["verdict"] == "refuted"]
+    if refuted:
+        verdict = "refuted"
+    elif "unknown" in verdicts:
+        verdict = "unknown"
+    elif all(v == "proved" for v in verdicts):
+        verdict = "proved"
+    else:
+        verdict = "verified-bounded"
+    cx = as_instance(refuted[0]["counterexample"]) if refuted else None
+    domain = "; ".join(f"{r['id']}: {BY_ID[r['id']].domain} ({r['bound']})" for r in records)
+    queries = sum(int(r.get("queries", 0)) for r in records)
+    return Result(claim.id, "symbolic", verdict, domain, queries, elapsed(start), cx), records
+
+
+# --- dispatch --------------------------------------------------------------------------------
+
+
+def run(
+    claim: Claim,
+    engine: str,
+    max_sites: int | None = None,
+    a_values: Iterable[Fraction] | None = None,
+    v_values: Iterable[Fraction] | None = None,
+    budget: float | None = None,
+    scheduler: str | None = None,
+    examples: int = RANDOM_EXAMPLES,
+    seed: int = RANDOM_SEED,
+) -> Result:
+    """Decide ``claim`` with ``engine`` within the domain (defaults: the claim's own)."""
+    if engine not in ENGINES:
+        raise ModelError(f"--engine must be one of {', '.join(ENGINES)}, got {engine!r}")
+    if engine not in claim.engines:
+        raise ModelError(
+            f"--engine {engine}: {claim.id} has the engines {', '.join(claim.engines)}"
+        )
+    avals, vvals = parameters(claim, a_values, v_values)
+    sites = claim.domain.max_sites if max_sites is None else max_sites
+    if sites < 1:
+        raise ModelError(f"--max-sites must be at least 1, got {sites}")
+    limit = Budget(budget)
+    if engine == "symbolic":
+        if max_sites is not None or a_values is not None or v_values is not None:
+            raise ModelError("--engine symbolic: the checks have their own bounds; drop --max-sites, --a, --v")
+        return search_symbolic(claim, limit)[0]
+    if engine == "random":
+        return search_random(claim, sites, avals, vvals, limit, examples, seed)
+    return search_exhaustive(claim, sites, avals, vvals, limit, scheduler)
+
+
+def first_engine(claim: Claim) -> str:
+    """The engine ``search`` uses when none is named: exhaustive when the claim has it."""
+    return claim.engines[0]
+
+
+def results_for(claim: Claim, engines: Iterable[str], **options: Any) -> Iterator[Result]:
+    for engine in engines:
+        yield run(claim, engine, **options)
+
+
+def with_seconds(result: Result, seconds: float) -> Result:
+    return replace(result, seconds=seconds)

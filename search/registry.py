@@ -1,0 +1,1180 @@
+"""Every claim of the paper that has a finite form, as data (issue 8, section 1).
+
+Finite forms (docs/CLAIMS.md repeats them per claim):
+
+- ``ring``: the configuration is one period of a space-periodic configuration of Z (the
+  paper's numerics, footnote on space periodic configurations); densities are exact and the
+  orbit is eventually periodic, so limits in time are read on the eventual cycle.
+- ``line``: the configuration is the window of Z from site 0, every other site a hole; a
+  jam's life-time and basin are then finite and computed by the spec.
+- "ultimately jammed" on a ring (Section 3): some state of the eventual cycle of T has a jam
+  (spec.jams on the ring).  In every state after the first, a particle with velocity < 1 lies
+  in a jam, so this is the same as V(x) < 1; a jam in the cycle recurs in every period of
+  space, i.e. there are jams arbitrarily far to the right that never dissolve.  A
+  space-periodic ultimately jammed configuration is regular (the footnote after
+  (e:def-reg-holes)), so Reg(x) = 0 in every ring finite form.
+
+Predicates are written with the spec only.  Theorem 2.1's three readings (printed, shifted
+condition, corrected) come from ``basin`` below.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+from fractions import Fraction
+from math import ceil
+
+from blank_traffic.spec import (
+    HOLE,
+    Config,
+    ModelError,
+    density,
+    fundamental_diagram,
+    gamma1,
+    gamma2,
+    is_admissible,
+    jam_history,
+    jams,
+    lifetime,
+    lifetime_by_theorem,
+    n_holes,
+    n_particles,
+    sigma,
+    signed_admissible,
+    signed_step,
+    step,
+    time_average_velocity,
+    travel,
+    w,
+    weight,
+)
+
+from .claims import Claim, Domain, Instance
+
+F = Fraction
+HALF, THIRD, ONE = F(1, 2), F(1, 3), F(1)
+RING_AND_LINE = ("ring", "line")
+LINE = ("line",)
+RING = ("ring",)
+
+#: The finite forms, as quoted in every claim's ``finite_form``.
+RING_FORM = "ring: one period of a space-periodic configuration"
+LINE_FORM = "line: the window of Z from site 0, holes elsewhere"
+CYCLE_FORM = (
+    "ring: one period of a space-periodic configuration; V(x) is the spec's exact time "
+    "average velocity; 'ultimately jammed' = some state of the eventual cycle of T has a jam "
+    "(then the jam recurs in every period, arbitrarily far right, and Reg(x) = 0)"
+)
+
+
+def at(x: Config, i: int) -> Fraction:
+    """x_i on the line (a hole outside the window)."""
+    return x[i] if 0 <= i < len(x) else HOLE
+
+
+def le_one(a: Fraction) -> bool:
+    return a <= 1
+
+
+def below_one(a: Fraction) -> bool:
+    return a < 1
+
+
+def is_one(v: Fraction) -> bool:
+    return v == 1
+
+
+# --- Theorem 2.1's readings -------------------------------------------------------------------
+
+
+def basin(x: Config, n: int, m: int, a: Fraction, cond: str) -> int | None:
+    """The first site k of BA(x[n, m]) by Theorem 2.1: ``cond`` "printed" ((eq:life-time-h),
+    (eq:life-cond) as printed, spec.basin_by_theorem), "shifted" ((eq:life-cond) read as
+    x_{k-1} < 1 - a, x_{k-2} < 1) or "corrected" (docs/ERRATA.md, E7); None for k = -infinity."""
+    if cond == "printed":
+        from blank_traffic.spec import basin_by_theorem
+
+        return basin_by_theorem(x, n, m, a)
+    from blank_traffic.proofs.lifetimes import basin_corrected, basin_shifted
+
+    if cond == "shifted":
+        return basin_shifted(x, n, m, a)
+    return basin_corrected(x, n, m, a)
+
+
+def basin_weight(x: Config, n: int, m: int, a: Fraction, cond: str) -> int:
+    """W(BA(J)) by the reading ``cond``; for k = -infinity the whole left tail, whose weight
+    on the line is W(x[0, m]) (the footnote to Theorem 2.1)."""
+    k = basin(x, n, m, a, cond)
+    return weight(x, min(n, 0) if k is None else k, m, a)
+
+
+def jam_of(inst: Instance) -> tuple[int, int]:
+    if inst.jam is None:
+        raise ModelError("this claim is about a jam; the instance names none")
+    return inst.jam
+
+
+def theorem_2_1(cond: str) -> Callable[[Instance], bool]:
+    """(e:life-time) tau(J) = W(BA(J)), BA by the reading ``cond``."""
+
+    def holds(inst: Instance) -> bool:
+        n, m = jam_of(inst)
+        return lifetime(inst.config, n, m, inst.a) == basin_weight(inst.config, n, m, inst.a, cond)
+
+    holds.__name__ = f"theorem_2_1_{cond}"
+    return holds
+
+
+def history(inst: Instance, steps: int | None = None) -> list[tuple[Config, tuple[int, int]]]:
+    """(x(t), J(t)) of the instance's jam while it lives (spec.jam_history)."""
+    n, m = jam_of(inst)
+    horizon = w(0, inst.a) * (m + 1) if steps is None else steps
+    return list(jam_history(inst.config, n, m, inst.a, inst.v, horizon))
+
+
+def ranks(state: Config) -> dict[int, int]:
+    """Site -> rank of the particle there (particles keep their order, (e:maps))."""
+    return {s: r for r, s in enumerate(i for i, xi in enumerate(state) if xi >= 0)}
+
+
+def members(state: Config, segment: tuple[int, int]) -> set[int]:
+    """The ranks of the particles of the segment."""
+    rank = ranks(state)
+    return {rank[s] for s in range(segment[0], segment[1] + 1)}
+
+
+# --- Sections 1-2 -----------------------------------------------------------------------------
+
+
+def adm_preserved(inst: Instance) -> bool:
+    """(e:adm-pos), (e:maps): T x is admissible."""
+    return is_admissible(step(inst.config, inst.a, inst.v, inst.boundary), inst.v, inst.boundary)
+
+
+def sigma_keeps_particles(inst: Instance) -> bool:
+    """(e:maps): sigma moves every particle without collision (none lost, spec.sigma)."""
+    try:
+        moved = sigma(inst.config, inst.boundary)
+    except ModelError:
+        return False
+    return n_particles(moved, 0, len(moved) - 1) == n_particles(inst.config, 0, len(inst.config))
+
+
+def segment_count(x: Config, lo: int, hi: int, boundary: str) -> int:
+    """N_p(x[lo, hi]); on a ring the sites are read modulo the period."""
+    if boundary == "ring":
+        return sum(1 for i in range(lo, hi + 1) if x[i % len(x)] >= 0)
+    return n_particles(x, lo, hi)
+
+
+def mass_conserved(constant: int) -> Callable[[Instance], bool]:
+    """(eq:mass-cons) |N_p(x[lo, hi]) - N_p((T x)[lo, hi])| <= constant for every segment:
+    on the line every [lo, hi] with -1 <= lo <= hi <= len(T x); on a ring every segment
+    shorter than the period."""
+
+    def holds(inst: Instance) -> bool:
+        x = inst.config
+        y = step(x, inst.a, inst.v, inst.boundary)
+        if inst.boundary == "ring":
+            pairs = [(lo, lo + d) for lo in range(len(x)) for d in range(len(x) - 1)]
+        else:
+            pairs = [(lo, hi) for lo in range(-1, len(y) + 1) for hi in range(lo, len(y) + 1)]
+        return all(
+            abs(segment_count(x, lo, hi, inst.boundary) - segment_count(y, lo, hi, inst.boundary))
+            <= constant
+            for lo, hi in pairs
+        )
+
+    holds.__name__ = f"mass_conserved_{constant}"
+    return holds
+
+
+def num_part(inst: Instance) -> bool:
+    """(eq:num-part) N_p(x[k, m]) = ceil(W(x[k, m]) / w) for every k <= m, m the jam's leader
+    (k from -1 to m on the line)."""
+    _, m = jam_of(inst)
+    ww = w(0, inst.a)
+    return all(
+        n_particles(inst.config, k, m) == ceil(F(weight(inst.config, k, m, inst.a), ww))
+        for k in range(-1, m + 1)
+    )
+
+
+def vel_lim(bound: Callable[[Fraction, Fraction], Fraction]) -> Callable[[Instance], bool]:
+    """Lemma 2.2: for neighbours i_- < i_+ and every t <= H, with H = 2 (len(x) + ceil(v/a)),
+    0 <= (i_+ + L(x, i_+, t)) - (i_- + L(x, i_-, t)) <= i_+ - i_- + bound(a, v)."""
+
+    def holds(inst: Instance) -> bool:
+        x = inst.config
+        sites = [i for i, xi in enumerate(x) if xi >= 0]
+        extra = bound(inst.a, inst.v)
+        for t in range(1, 2 * (len(x) + ceil(inst.v / inst.a)) + 1):
+            moved = travel(x, inst.a, inst.v, t, "line")
+            for r in range(len(sites) - 1):
+                gap = (sites[r + 1] + moved[r + 1]) - (sites[r] + moved[r])
+                if not 0 <= gap <= sites[r + 1] - sites[r] + extra:
+                    return False
+        return True
+
+    return holds
+
+
+def jam_one_change(inst: Instance) -> bool:
+    """Section 2: "only one such change at a time might happen ... a jam cannot split",
+    read as: in each step of the jam's life at most one particle leaves (the leader), at most
+    one joins, and every other particle of J(t) is in J(t+1)."""
+    hist = history(inst)
+    for (s0, j0), (s1, j1) in zip(hist, hist[1:], strict=False):
+        before, after = members(s0, j0), members(s1, j1)
+        left, joined = before - after, after - before
+        if len(joined) > 1 or left - {max(before)}:
+            return False
+    return True
+
+
+def jam_one_change_strict(inst: Instance) -> bool:
+    """The same sentence read strictly: a leader leaving and a particle joining never happen
+    in the same step."""
+    hist = history(inst)
+    for (s0, j0), (s1, j1) in zip(hist, hist[1:], strict=False):
+        before, after = members(s0, j0), members(s1, j1)
+        if (before - after) and (after - before):
+            return False
+    return True
+
+
+def ba_first_hole(inst: Instance) -> bool:
+    """Proof of Theorem 2.1: "if k < m then the first site k of x[k, m] is occupied by a
+    hole" (k from (eq:life-time-h), (eq:life-cond); no claim when k = -infinity)."""
+    n, m = jam_of(inst)
+    k = basin(inst.config, n, m, inst.a, "printed")
+    return k is None or k == m or at(inst.config, k) < 0
+
+
+def ba_moves(cond: str, what: str) -> Callable[[Instance], bool]:
+    """Proof of Theorem 2.1, one step of the jam's life (J(1) not empty): ``what`` "shift":
+    "the left boundary of the BA is shifted by 1 position to the right" (k(1) = k + 1, both
+    finite); "weight": "the weight of the BA decreases by 1" (W(BA(J(1))) = W(BA(J)) - 1,
+    left tails weighed as in the footnote)."""
+
+    def holds(inst: Instance) -> bool:
+        hist = history(inst, 1)
+        if len(hist) < 2:
+            return True
+        (x0, (n0, m0)), (x1, (n1, m1)) = hist[0], hist[1]
+        if what == "weight":
+            return basin_weight(x1, n1, m1, inst.a, cond) == basin_weight(
+                x0, n0, m0, inst.a, cond
+            ) - 1
+        k0, k1 = basin(x0, n0, m0, inst.a, cond), basin(x1, n1, m1, inst.a, cond)
+        return k0 is None or k1 is None or k1 == k0 + 1
+
+    holds.__name__ = f"ba_{what}_{cond}"
+    return holds
+
+
+def life_cond_automatic(inst: Instance) -> bool:
+    """Proof of Theorem 2.1: "once we have found the solution ... for all subsequent time steps
+    the inequalities (eq:life-cond) will be satisfied automatically": with k the printed
+    basin (finite), x(t)_{k + t - i} < 1 - i a, i = 1, 2, at every t of the jam's life."""
+    n, m = jam_of(inst)
+    k = basin(inst.config, n, m, inst.a, "printed")
+    if k is None:
+        return True
+    return all(
+        at(state, k + t - i) < 1 - i * inst.a
+        for t, (state, _) in enumerate(history(inst))
+        for i in (1, 2)
+    )
+
+
+def departures(inst: Instance) -> list[int]:
+    """The times t at which J(t)'s leading particle leaves (J(t+1) lacks it)."""
+    hist = history(inst)
+    out = []
+    for t, ((s0, j0), (s1, j1)) in enumerate(zip(hist, hist[1:], strict=False)):
+        if max(members(s0, j0)) not in members(s1, j1):
+            out.append(t)
+    return out
+
+
+def leader_once_per_w(inst: Instance) -> bool:
+    """Proof of Lemma 3.2: "the leading particle in the jam J is becoming free exactly once per
+    w time steps": while J lives, successive departures of its leader are exactly w apart."""
+    times = departures(inst)
+    return all(b - a == w(0, inst.a) for a, b in zip(times, times[1:], strict=False))
+
+
+def hole_sites(state: Config, right: int) -> list[int]:
+    """The holes at sites 0..right - 1 of the line, in order (holes keep their order when
+    v = 1: a particle moves by at most one site, onto the hole ahead of it)."""
+    return [i for i in range(right) if at(state, i) < 0]
+
+
+def hole_per_w(inst: Instance) -> bool:
+    """Lemma 3.2 (l:hole-per), finite form on the line, v = 1: a hole right of J(0) = x[n, m],
+    from the moment it meets the particle that led J(0), moves one site left exactly once per
+    w steps for as long as particles of BA(J) (spec.basin_by_dynamics) are still to pass it:
+    its j-th move after the meeting is at t0 + j w for j < |BA(J)|."""
+    from blank_traffic.spec import basin_by_dynamics, orbit
+
+    n, m = jam_of(inst)
+    x, a = inst.config, inst.a
+    count = len(basin_by_dynamics(x, n, m, a, inst.v))
+    leader = ranks(x)[m]
+    horizon = lifetime(x, n, m, a, inst.v) or 0
+    horizon += len(x) + w(0, a) * (count + 1) + 2
+    states = orbit(x, a, inst.v, horizon, "line")
+    right = len(states[-1]) + 1
+    holes = [hole_sites(s, right) for s in states]
+    pos = {r: [] for r in range(len(holes[0]))}  # hole rank -> its site at each t
+    for hs in holes:
+        for r in pos:
+            pos[r].append(hs[r] if r < len(hs) else right + r)
+    leader_site = [next(s for s, q in ranks(st).items() if q == leader) for st in states]
+    for r, track in pos.items():
+        if track[0] <= m:
+            continue
+        meet = next(
+            (t for t in range(horizon) if leader_site[t + 1] == track[t] > leader_site[t]),
+            None,
+        )
+        if meet is None:
+            continue
+        moves = [t for t in range(meet, horizon) if track[t + 1] < track[t]]
+        expected = [t for t in (meet + j * w(0, a) for j in range(count)) if t < horizon]
+        if moves[: len(expected)] != expected:
+            return False
+    return True
+
+
+def no_growth(inst: Instance) -> bool:
+    """Section 1, a >= v: "traffic jams cannot grow in time": |J(t+1)| <= |J(t)| all along
+    the jam's life."""
+    lengths = [j[1] - j[0] + 1 for _, j in history(inst)]
+    return all(b <= a for a, b in zip(lengths, lengths[1:], strict=False))
+
+
+def only_free(inst: Instance) -> bool:
+    """Section 1, a >= v = 1: "only free flowing particles or free flowing holes may show
+    up": in every state of the eventual cycle every particle moves (velocity 1) or every
+    hole moves (the site behind it holds a particle of velocity 1)."""
+    for s in cycle(inst):
+        size = len(s)
+        particles_free = all(xi >= 1 for xi in s if xi >= 0)
+        holes_free = all(s[(i - 1) % size] >= 1 for i in range(size) if s[i] < 0)
+        if not (particles_free or holes_free):
+            return False
+    return True
+
+
+# --- Section 3 on rings -----------------------------------------------------------------------
+
+
+def cycle(inst: Instance) -> list[Config]:
+    """The states of the eventual cycle of T on the ring (the orbit is eventually periodic)."""
+    seen: dict[Config, int] = {}
+    states: list[Config] = []
+    x = inst.config
+    while x not in seen:
+        seen[x] = len(states)
+        states.append(x)
+        x = step(x, inst.a, inst.v, "ring")
+    return states[seen[x] :]
+
+
+def ultimately_jammed(inst: Instance) -> bool:
+    """The ring finite form of "ultimately jammed" (module docstring)."""
+    return any(jams(s, "ring") for s in cycle(inst))
+
+
+def has_holes_and_particles(inst: Instance) -> bool:
+    return 0 < n_particles(inst.config, 0, len(inst.config) - 1) < len(inst.config)
+
+
+def lower_branch(inst: Instance) -> Fraction:
+    return (1 / density(inst.config) - 1) / w(0, inst.a)
+
+
+def fd_holds(inst: Instance) -> bool:
+    """(e:00): V(x) is a value of FD(rho(x))."""
+    return time_average_velocity(inst.config, inst.a, inst.v) in fundamental_diagram(
+        density(inst.config), inst.a, inst.v
+    )
+
+
+def ub_free(inst: Instance) -> bool:
+    """Lemma 3.1: rho < gamma_1 -> only finite life-time jams: no jam in the eventual cycle."""
+    return density(inst.config) >= gamma1(inst.a, inst.v) or not ultimately_jammed(inst)
+
+
+def thm_3_1(part: str) -> Callable[[Instance], bool]:
+    """Theorem 3.1 (t:FD) (a)-(d) on rings, v = 1."""
+
+    def holds(inst: Instance) -> bool:
+        rho, g1, g2 = density(inst.config), gamma1(inst.a, inst.v), gamma2(inst.v)
+        vel = time_average_velocity(inst.config, inst.a, inst.v)
+        if part == "a":
+            return rho >= g1 or vel == inst.v
+        if part == "b":
+            return not (rho > g1 and not ultimately_jammed(inst)) or vel == inst.v
+        if part == "c":
+            return not (rho > g1 and ultimately_jammed(inst)) or vel == lower_branch(inst)
+        return rho <= g2 or vel == lower_branch(inst)
+
+    holds.__name__ = f"thm_3_1_{part}"
+    return holds
+
+
+def vel_jammed(inst: Instance) -> bool:
+    """Lemma 3.3 (l:vel-jammmed) with Reg = 0: ultimately jammed -> V = (1/rho - 1)/w."""
+    return not ultimately_jammed(inst) or time_average_velocity(
+        inst.config, inst.a, inst.v
+    ) == lower_branch(inst)
+
+
+def nec_in_many_jams(inst: Instance) -> bool:
+    """Lemma 3.5 (l:nec-in-many-jams), second part: rho > gamma_2 -> ultimately jammed."""
+    return density(inst.config) <= gamma2(inst.v) or ultimately_jammed(inst)
+
+
+# --- Section 4 --------------------------------------------------------------------------------
+
+
+def thm_4_1_count(inst: Instance) -> bool:
+    """Proof of Theorem 4.1: the basin x[k, m] (Theorem 2.1) of a jam led by a particle of
+    velocity 0 has N = m - k + 1 = w M + M sites, M its particles."""
+    n, m = jam_of(inst)
+    k = basin(inst.config, n, m, inst.a, "printed")
+    if k is None or inst.config[m] != 0:
+        return True
+    count = n_particles(inst.config, k, m)
+    return m - k + 1 == w(0, inst.a) * count + count
+
+
+def instability_prefix(inst: Instance) -> int | None:
+    """Proof of Theorem 4.1: n_1, the first particle site k with S_k = rho(x[0, k]) a local
+    maximum (over particle sites) exceeding gamma_1 (the window's site 0 is the paper's 1)."""
+    x = inst.config
+    sites = [i for i, xi in enumerate(x) if xi >= 0]
+    values = [density(x, 0, k) for k in sites]
+    for r, k in enumerate(sites):
+        nxt = values[r + 1] if r + 1 < len(values) else F(-1)
+        if values[r] > gamma1(inst.a, inst.v) and values[r] > nxt:
+            return k
+    return None
+
+
+def free_with_peak(inst: Instance) -> bool:
+    """Theorem 4.1's hypotheses in a window: every particle free (velocity 1, so V = 1) and a
+    local maximum of S_k above gamma_1."""
+    x = inst.config
+    return all(xi == 1 for xi in x if xi >= 0) and instability_prefix(inst) is not None
+
+
+def instability(inst: Instance) -> bool:
+    """Theorem 4.1 (t:instability), its construction on a window: with y = x but y_{n_1} = 0,
+    n_1 leads a jam of y whose basin (spec.basin_by_dynamics) holds every particle of
+    x[0, n_1] ("the BA of this jam covers the entire segment [n_{i-1} + 1, n_i]")."""
+    from blank_traffic.spec import basin_by_dynamics
+
+    x = inst.config
+    k = instability_prefix(inst)
+    if k is None:
+        return True
+    y = tuple(F(0) if i == k else xi for i, xi in enumerate(x))
+    led = [j for j in jams(y, "line") if j[1] == k]
+    if not led:
+        return False
+    return set(basin_by_dynamics(y, led[0][0], k, inst.a, inst.v)) == {
+        i for i in range(k + 1) if y[i] >= 0
+    }
+
+
+def block(holes: int, particles: int, periods: int) -> Config:
+    """Theorem 4.2's configuration: ``periods`` periods of N holes then M zero particles."""
+    return ((HOLE,) * holes + (F(0),) * particles) * periods
+
+
+def stability_constants(rho: Fraction, a: Fraction, length: int) -> int:
+    """Theorem 4.2: A = [((w + 1) rho - 1)/(w - 1) B] for B = ``length``."""
+    ww = w(0, a)
+    return int(((ww + 1) * rho - 1) / (ww - 1) * length) if ww > 1 else 0
+
+
+def stability_centres(a: Fraction, v: Fraction, max_sites: int) -> list[tuple[int, int, int]]:
+    """(N, M, A) of every block configuration of Theorem 4.2 with B = 2 (N + M) <= max_sites
+    (k = 1), gamma_1 < M/(N+M) < gamma_2, A >= 1, that is itself ultimately jammed (the
+    proof says it "evidently" is; the spec decides)."""
+    out = []
+    for period in range(2, max_sites // 2 + 1):
+        for m_ in range(1, period):
+            rho = F(m_, period)
+            if not gamma1(a, v) < rho < gamma2(v):
+                continue
+            big_a = stability_constants(rho, a, 2 * period)
+            centre = block(period - m_, m_, 2)
+            if big_a >= 1 and ultimately_jammed(Instance(centre, a, v, "ring")):
+                out.append((period - m_, m_, big_a))
+    return out
+
+
+def stability_construction(a: Fraction, v: Fraction, max_sites: int) -> tuple[Instance, ...]:
+    """Theorem 4.2's neighbourhood on the ring of length B = 2 (N + M): every admissible
+    ring that differs from the block configuration in at most A sites (each changed site set
+    to a hole or to a velocity on the grid of multiples of 1/q in [0, v], q the denominator
+    of a)."""
+    from itertools import combinations, product
+
+    q = a.denominator
+    values = (HOLE, *(F(k, q) for k in range(int(v * q) + 1)))
+    out: list[Instance] = []
+    seen: set[Config] = set()
+    for holes, particles, big_a in stability_centres(a, v, max_sites):
+        centre = block(holes, particles, 2)
+        for count in range(big_a + 1):
+            for where in combinations(range(len(centre)), count):
+                choices = [[z for z in values if z != centre[i]] for i in where]
+                for new in product(*choices):
+                    y = list(centre)
+                    for i, z in zip(where, new, strict=True):
+                        y[i] = z
+                    ty = tuple(y)
+                    if ty not in seen and is_admissible(ty, v, "ring"):
+                        seen.add(ty)
+                        out.append(Instance(ty, a, v, "ring"))
+    return tuple(out)
+
+
+def stability(inst: Instance) -> bool:
+    """Theorem 4.2 (t:stability): y within A sites of x (in the ring of length B) is again
+    ultimately jammed (the proof's aim: infinite life-time jams arbitrarily far right)."""
+    return ultimately_jammed(inst)
+
+
+def growth_construction(a: Fraction, v: Fraction, max_sites: int) -> tuple[Instance, ...]:
+    """Section 4, "a single site perturbation ... can create a jam whose length grows
+    linearly": free particles (velocity 1) on the even sites 0, 2, ..., 2K and velocity 0 at
+    the last of them, the origin of the text, K = 1..12."""
+    out = []
+    for k in range(1, (max_sites - 1) // 2 + 1):
+        x = [HOLE] * (2 * k + 1)
+        for i in range(0, 2 * k + 1, 2):
+            x[i] = F(1)
+        x[2 * k] = F(0)
+        out.append(Instance(tuple(x), a, v, "line", (2 * k, 2 * k)))
+    return tuple(out)
+
+
+def linear_growth(inst: Instance) -> bool:
+    """"after each iteration a new particle joins this jam from the left while only once per
+    two iterations the leading particle leaves": for t < K each step one particle joins, and
+    the leader leaves at every second step."""
+    hist = history(inst)
+    behind = n_particles(inst.config, 0, len(inst.config) - 1) - 1
+    steps = list(zip(hist, hist[1:], strict=False))[:behind]
+    leaves = []
+    for (s0, j0), (s1, j1) in steps:
+        before, after = members(s0, j0), members(s1, j1)
+        if len(after - before) != 1:
+            return False
+        leaves.append(bool(before - after))
+    return all(leaves[t] != leaves[t + 1] for t in range(len(leaves) - 1))
+
+
+def lemma_3_7_construction(a: Fraction, v: Fraction, max_sites: int) -> tuple[Instance, ...]:
+    """Lemma 3.7 (l:01--10): holes at sites <= 0, then blocks l_1 = 1 (particles, velocity 0),
+    l_2 = w^1 (holes), l_3 = w^(1 + w) (particles), as far as l_3 <= 300 sites; the jam is
+    B_3 (the window's site 0 is the paper's site 0, a hole)."""
+    ww = w(0, a)
+    l1, l2 = 1, ww
+    l3 = ww ** (l1 + l2)
+    if 1 + l1 + l2 + l3 > max_sites:
+        return ()
+    x = (HOLE,) + (F(0),) * l1 + (HOLE,) * l2 + (F(0),) * l3
+    return (Instance(x, a, v, "line", (1 + l1 + l2, len(x) - 1)),)
+
+
+def lemma_3_7(inst: Instance) -> bool:
+    """"all particles to the left of this jam lie in x[1, n_k] ... by Theorem 2.1 all these
+    particles belong to the basin of attraction of this jam and hence will join it"."""
+    from blank_traffic.spec import basin_by_dynamics
+
+    n, m = jam_of(inst)
+    left = {i for i in range(n) if inst.config[i] >= 0}
+    return left <= set(basin_by_dynamics(inst.config, n, m, inst.a, inst.v))
+
+
+# --- signed dynamics --------------------------------------------------------------------------
+
+
+def signed_nonnegative_after(inst: Instance, reading: str) -> int:
+    """The number of steps of the signed dynamics after which every velocity is >= 0 (at most
+    ceil(v/a) + len + 1 steps are run; one more means "not within that")."""
+    particles = inst.particles or ()
+    limit = ceil(inst.v / inst.a) + 2
+    for t in range(limit + 1):
+        if all(x >= 0 for _, x in particles):
+            return t
+        particles = signed_step(particles, inst.a, inst.v, reading)
+    return limit + 1
+
+
+def signed_nonnegative(reading: str) -> Callable[[Instance], bool]:
+    """Section 1: "after a finite time (of order v/a) all particles will start moving in the
+    same (positive) direction", finite form: every velocity is >= 0 after at most ceil(v/a)
+    steps of the signed dynamics (reading ``reading``)."""
+
+    def holds(inst: Instance) -> bool:
+        return signed_nonnegative_after(inst, reading) <= ceil(inst.v / inst.a)
+
+    holds.__name__ = f"signed_nonnegative_{reading}"
+    return holds
+
+
+def signed_adm(reading: str) -> Callable[[Instance], bool]:
+    """"after these corrections the configuration of particles becomes admissible" (e:adm)."""
+
+    def holds(inst: Instance) -> bool:
+        particles = inst.particles or ()
+        return signed_admissible(signed_step(particles, inst.a, inst.v, reading), inst.v)
+
+    holds.__name__ = f"signed_adm_{reading}"
+    return holds
+
+
+def signed_mass(inst: Instance) -> bool:
+    """(eq:mass-cons) with velocities of both signs: every segment [lo, hi] of the sites
+    involved changes its number of particles by at most 2 in one step."""
+    before = inst.particles or ()
+    after = signed_step(before, inst.a, inst.v, "figure")
+    sites = [i for i, _ in before] + [i for i, _ in after]
+    lo_all, hi_all = min(sites, default=0) - 1, max(sites, default=0) + 1
+
+    def count(c: tuple[tuple[int, Fraction], ...], lo: int, hi: int) -> int:
+        return sum(1 for i, _ in c if lo <= i <= hi)
+
+    return all(
+        abs(count(before, lo, hi) - count(after, lo, hi)) <= 2
+        for lo in range(lo_all, hi_all + 1)
+        for hi in range(lo, hi_all + 1)
+    )
+
+
+def signed_ok(inst: Instance) -> bool:
+    return signed_admissible(inst.particles or (), inst.v)
+
+
+# --- the registry -----------------------------------------------------------------------------
+
+A_STANDARD = (HALF, THIRD, ONE)
+A_WIDE = (HALF, THIRD, ONE, F(3, 2), F(2))
+V1 = (ONE,)
+V12 = (ONE, F(2))
+
+
+def line_domain(
+    a_values: tuple[Fraction, ...] = A_STANDARD,
+    v_values: tuple[Fraction, ...] = V1,
+    max_sites: int = 7,
+    a_ok: Callable[[Fraction], bool] = le_one,
+    v_ok: Callable[[Fraction], bool] = is_one,
+    jam: bool = True,
+    instance_ok: Callable[[Instance], bool] | None = None,
+) -> Domain:
+    return Domain(
+        boundaries=LINE,
+        a_values=a_values,
+        v_values=v_values,
+        max_sites=max_sites,
+        a_ok=a_ok,
+        v_ok=v_ok,
+        jam_claim=jam,
+        **({} if instance_ok is None else {"instance_ok": instance_ok}),
+    )
+
+
+def ring_domain(
+    a_values: tuple[Fraction, ...] = A_STANDARD,
+    max_sites: int = 8,
+    a_ok: Callable[[Fraction], bool] = le_one,
+    instance_ok: Callable[[Instance], bool] | None = None,
+) -> Domain:
+    return Domain(
+        boundaries=RING,
+        a_values=a_values,
+        v_values=V1,
+        max_sites=max_sites,
+        a_ok=a_ok,
+        v_ok=is_one,
+        **({} if instance_ok is None else {"instance_ok": instance_ok}),
+    )
+
+
+THM_2_1 = (
+    "Let v = 1, a <= 1 and let J(0) := x[n, m] with n <= m be a jam. Then its basin of "
+    "attraction BA(x[n, m]) is the minimal segment x[k, m], k <= n <= m for which relations "
+    "(eq:life-time-h) N_h(x[k, m]) + 1 = W(x[k, m]), (eq:life-cond) x_{k-i} < 1 - ia, i = 1, 2 "
+    "hold true ... Moreover, (e:life-time) tau(J) = W(BA(J))"
+)
+JAM_FORM = (
+    f"{LINE_FORM}; one instance per jam x[n, m] of the window; life-time and basin as the spec "
+    "computes them (spec.lifetime, docs/ERRATA.md E5)"
+)
+
+CLAIMS: tuple[Claim, ...] = (
+    Claim(
+        "adm-preservation",
+        "(e:adm-pos), (e:maps)",
+        "Observe that after the application of the map A any configuration becomes admissible "
+        "which ensures that the map T preserves the space of admissible configurations X.",
+        f"{RING_FORM}; {LINE_FORM}; T x is admissible (e:adm-pos)",
+        Domain(RING_AND_LINE, A_WIDE, V12, 6),
+        adm_preserved,
+        ("exhaustive", "random", "symbolic"),
+        ("adm-preservation",),
+    ),
+    Claim(
+        "order-and-collision",
+        "(e:maps) sigma",
+        "In other words all particles in an admissible configuration can be moved in arbitrary "
+        "order by the distance equal to the corresponding velocities without collisions.",
+        f"{RING_FORM}; {LINE_FORM}; sigma x keeps every particle (spec.sigma)",
+        Domain(RING_AND_LINE, A_WIDE, V12, 6),
+        sigma_keeps_particles,
+        ("exhaustive", "random", "symbolic"),
+        ("order-and-collision",),
+    ),
+    Claim(
+        "mass-conservation",
+        "(eq:mass-cons), Lemma 2.1 (l:inv-den)",
+        "For any n, m we have |N_p(x[-n, m]) - N_p((T x)[-n, m])| <= 2",
+        f"{LINE_FORM}: every segment [lo, hi] with -1 <= lo <= hi <= len(T x); {RING_FORM}: "
+        "every segment shorter than the period",
+        Domain(RING_AND_LINE, A_WIDE, V12, 6),
+        mass_conserved(2),
+        ("exhaustive", "random", "symbolic"),
+        ("mass-conservation",),
+    ),
+    Claim(
+        "mass-conservation:sharp",
+        "(eq:mass-cons), footnote",
+        "If only nonnegative velocities are considered 1 (instead of 2) would suffice in the "
+        "inequality (eq:mass-cons)",
+        f"as mass-conservation, with the constant 1 ({LINE_FORM}; {RING_FORM})",
+        Domain(RING_AND_LINE, A_WIDE, V12, 6),
+        mass_conserved(1),
+        ("exhaustive", "random", "symbolic"),
+        ("mass-conservation:sharp",),
+    ),
+    Claim(
+        "vel-lim",
+        "Lemma 2.2 (l:vel-lim), proof",
+        "0 <= (i_+ + L(x, i_+, t)) - (i_- + L(x, i_-, t)) <= i_+ - i_- + w v",
+        f"{LINE_FORM}; every pair of neighbours, every t <= 2 (len(x) + ceil(v/a))",
+        line_domain(A_WIDE, V12, 6, a_ok=lambda a: True, v_ok=lambda v: True, jam=False),
+        vel_lim(lambda a, v: w(0, a) * v),
+        ("exhaustive", "random", "symbolic"),
+        ("vel-lim", "vel-lim:v=1"),
+    ),
+    Claim(
+        "vel-lim-corrected",
+        "Lemma 2.2 (l:vel-lim), w v replaced by ceil(v/a) v (docs/ERRATA.md E10)",
+        "0 <= (i_+ + L(x, i_+, t)) - (i_- + L(x, i_-, t)) <= i_+ - i_- + w v, with "
+        "ceil(v/a) v in place of w v",
+        f"{LINE_FORM}; every pair of neighbours, every t <= 2 (len(x) + ceil(v/a))",
+        line_domain(A_WIDE, V12, 6, a_ok=lambda a: True, v_ok=lambda v: True, jam=False),
+        vel_lim(lambda a, v: ceil(v / a) * v),
+        ("exhaustive", "random", "symbolic"),
+        ("vel-lim-corrected",),
+    ),
+    Claim(
+        "num-part",
+        "(eq:num-part)",
+        "From the definition of the weight function it follows that for k <= m we have "
+        "N_p(x[k, m]) = ceil(W(x[k, m])/w).",
+        f"{JAM_FORM}; every k from -1 to m, m the jam's leader (docs/ERRATA.md E12)",
+        line_domain(A_WIDE, V1, 7, a_ok=lambda a: True),
+        num_part,
+        ("exhaustive", "random", "symbolic"),
+        ("num-part",),
+    ),
+    Claim(
+        "thm-2.1",
+        "Theorem 2.1 (t:life-time), (eq:life-time-h), (eq:life-cond), (e:life-time)",
+        THM_2_1,
+        f"{JAM_FORM}; for k = -infinity BA is the left tail, W(x[0, m])",
+        line_domain(),
+        theorem_2_1("printed"),
+        ("exhaustive", "random", "symbolic"),
+        ("thm-2.1", "thm-2.1:a<1", "thm-2.1:a<1/2"),
+    ),
+    Claim(
+        "thm-2.1-shifted-cond",
+        "Theorem 2.1 with (eq:life-cond) shifted: x_{k-1} < 1 - a, x_{k-2} < 1",
+        THM_2_1 + " [with x_{k-1} < 1 - a, x_{k-2} < 1 in place of (eq:life-cond)]",
+        f"{JAM_FORM}; for k = -infinity BA is the left tail, W(x[0, m])",
+        line_domain(),
+        theorem_2_1("shifted"),
+        ("exhaustive", "random", "symbolic"),
+        ("thm-2.1-shifted-cond", "thm-2.1-shifted-cond:a<1/2"),
+    ),
+    Claim(
+        "thm-2.1-corrected",
+        "Theorem 2.1 corrected (docs/ERRATA.md E7): basin from late arrival",
+        "tau(J) = W(x[k, m]), k the largest particle site k <= n whose nearest particle q < k "
+        "arrives late, N_h(x[q, m]) + w(x_q) > W(x[k, m])",
+        JAM_FORM,
+        line_domain(),
+        theorem_2_1("corrected"),
+        ("exhaustive", "random", "symbolic"),
+        ("thm-2.1-corrected",),
+    ),
+    Claim(
+        "jam-one-change",
+        "Section 2, after (e:jam-def2)",
+        "However, only one such change at a time might happen, and, in particular, a jam "
+        "cannot split into several new jams.",
+        f"{JAM_FORM}; read as: per step at most the leader leaves J(t), at most one particle "
+        "joins, every other particle of J(t) stays in J(t+1)",
+        line_domain(max_sites=7),
+        jam_one_change,
+        ("exhaustive", "random"),
+    ),
+    Claim(
+        "jam-one-change:strict",
+        "Section 2, after (e:jam-def2), strict reading",
+        "However, only one such change at a time might happen",
+        f"{JAM_FORM}; read strictly: the leader leaving and a particle joining never happen "
+        "in the same step",
+        line_domain(max_sites=7),
+        jam_one_change_strict,
+        ("exhaustive", "random"),
+    ),
+    Claim(
+        "ba-first-hole",
+        "Theorem 2.1, proof",
+        "Thus if k < m then the first site k of x[k, m] is occupied by a hole (i.e. x_k < 0)",
+        f"{JAM_FORM}; k by (eq:life-time-h), (eq:life-cond) as printed, when finite",
+        line_domain(),
+        ba_first_hole,
+        ("exhaustive", "random"),
+    ),
+    *(
+        Claim(
+            f"ba-{what}:{cond}",
+            "Theorem 2.1, proof" + ("" if cond == "printed" else f" ({cond} basin)"),
+            {
+                "shift": "the left boundary of the BA is shifted by 1 position to the right",
+                "weight": "since after each iteration of the map T the weight of the BA "
+                "decreases by 1",
+            }[what],
+            f"{JAM_FORM}; one step of the jam's life (J(1) not empty), BA by the {cond} "
+            "reading of Theorem 2.1"
+            + ("; both ends finite" if what == "shift" else "; left tails as the footnote"),
+            line_domain(),
+            ba_moves(cond, what),
+            ("exhaustive", "random"),
+        )
+        for what, cond in (("shift", "printed"), ("weight", "printed"), ("weight", "corrected"))
+    ),
+    Claim(
+        "life-cond-automatic",
+        "Theorem 2.1, proof",
+        "Note also that once we have found the solution to the system (eq:life-time-h), "
+        "(eq:life-cond) then for all subsequent time steps the inequalities (eq:life-cond) "
+        "will be satisfied automatically",
+        f"{JAM_FORM}; with k the printed basin (finite): x(t)_{{k+t-i}} < 1 - i a, i = 1, 2, "
+        "at every t of the jam's life",
+        line_domain(),
+        life_cond_automatic,
+        ("exhaustive", "random"),
+    ),
+    Claim(
+        "leader-once-per-w",
+        "Lemma 3.2 (l:hole-per), proof",
+        "according to the dynamics the leading particle in the jam J is becoming free exactly "
+        "once per w time steps",
+        f"{JAM_FORM}; while J lives, successive departures of its leader are exactly w apart",
+        line_domain(a_ok=below_one),
+        leader_once_per_w,
+        ("exhaustive", "random"),
+    ),
+    Claim(
+        "hole-per",
+        "Lemma 3.2 (l:hole-per)",
+        "Then each hole in x, located originally to the right of J(0), starting from the "
+        "moment of time when this hole meets with the particle that was the leading one in "
+        "the jam J(0) will start moving periodically by one position to the left exactly once "
+        "per w time steps.",
+        f"{JAM_FORM}; 'never dissolves' read as: for as long as particles of BA(J) "
+        "(spec.basin_by_dynamics) are still to pass the hole: its j-th move after the meeting "
+        "is at t0 + j w, j < |BA(J)|",
+        line_domain(a_ok=below_one),
+        hole_per_w,
+        ("exhaustive", "random"),
+    ),
+    Claim(
+        "a>=v:no-growth",
+        "Section 1 (Introduction), a >= v",
+        "It is known that in the case a >= v the asymptotic behavior is much simpler, in "
+        "particular, only free flowing particles or free flowing holes may show up, and, "
+        "moreover, traffic jams cannot grow in time.",
+        f"{JAM_FORM}; |J(t+1)| <= |J(t)| all along the jam's life",
+        line_domain((ONE, F(2), F(3, 2)), V12, 7, a_ok=lambda a: True, v_ok=lambda v: True),
+        no_growth,
+        ("exhaustive", "random"),
+    ),
+    Claim(
+        "a>=v:only-free",
+        "Section 1 (Introduction), a >= v",
+        "only free flowing particles or free flowing holes may show up",
+        f"{CYCLE_FORM}; in every state of the eventual cycle all particles have velocity 1 or "
+        "every hole has a particle of velocity 1 behind it",
+        Domain(RING, (ONE, F(2), F(3, 2)), V1, 8, instance_ok=has_holes_and_particles),
+        only_free,
+        ("exhaustive", "random"),
+    ),
+    Claim(
+        "fd",
+        "(e:00), Theorem 3.1 (t:FD), Fig. 3",
+        "the limit 'time average velocity' V(x) for an admissible regular configuration x "
+        "having a density rho is described by the following multivalued function (e:00)",
+        f"{CYCLE_FORM}; V(x) is one of the values of FD(rho(x)) (spec.fundamental_diagram)",
+        ring_domain(instance_ok=has_holes_and_particles),
+        fd_holds,
+        ("exhaustive", "random", "symbolic"),
+        ("fd-branches",),
+    ),
+    Claim(
+        "ub-free",
+        "Lemma 3.1 (l:ub-free)",
+        "Let v = 1, a <= 1, y in X and let rho_+(y) < gamma_1 := (1 + w v)^{-1}. Then there is "
+        "a configuration x in y^ in which only finite life-time jams may be present.",
+        f"{CYCLE_FORM}; rho < gamma_1 implies not ultimately jammed",
+        ring_domain(),
+        ub_free,
+        ("exhaustive", "random"),
+    ),
+    Claim(
+        "vel-jammed",
+        "Lemma 3.3 (l:vel-jammmed)",
+        "Let v = 1, a < 1, x in X and let x be an ultimately jammed configuration. Then "
+        "|V_pm(x) - (1/rho_mp(x) - 1) w^{-1}| <= (1/rho_mp(x) - 1) Reg(x).",
+        f"{CYCLE_FORM}; ultimately jammed implies V = (1/rho - 1)/w",
+        ring_domain(a_ok=below_one, instance_ok=has_holes_and_particles),
+        vel_jammed,
+        ("exhaustive", "random"),
+    ),
+    Claim(
+        "nec-in-many-jams",
+        "Lemma 3.5 (l:nec-in-many-jams)",
+        "The assumption in Lemma 3.3 that the configuration x is ultimately jammed ... is "
+        "always satisfied if (ineq:vel-low) rho_-(x) > gamma_2 := (1 + v)^{-1}.",
+        f"{CYCLE_FORM}; rho > gamma_2 implies ultimately jammed (rings with at least one hole: "
+        "the full ring has no jam at all, docs/ERRATA.md E16)",
+        ring_domain(instance_ok=has_holes_and_particles),
+        nec_in_many_jams,
+        ("exhaustive", "random"),
+    ),
+    *(
+        Claim(
+            f"thm-3.1{part}",
+            f"Theorem 3.1 (t:FD) ({part})",
+            text,
+            f"{CYCLE_FORM}; {form}",
+            ring_domain(instance_ok=has_holes_and_particles),
+            thm_3_1(part),
+            ("exhaustive", "random"),
+        )
+        for part, text, form in (
+            ("a", "(a) rho_+(x) < gamma_1 := (1 + w v)^{-1} then V(x) = v", "rho < gamma_1 -> V = 1"),
+            (
+                "b",
+                "(b) rho_-(x) > gamma_1 and x is not ultimately jammed (hence rho_-(x) < "
+                "gamma_2) then V(x) = v",
+                "rho > gamma_1, not ultimately jammed -> V = 1",
+            ),
+            (
+                "c",
+                "(c) rho_-(x) > gamma_1 and x is ultimately jammed then |V_pm(x) - (1/rho_mp(x) "
+                "- 1) w^{-1}| <= (1/rho_mp(x) - 1) Reg(x)",
+                "rho > gamma_1, ultimately jammed -> V = (1/rho - 1)/w",
+            ),
+            (
+                "d",
+                "(d) rho_-(x) = rho_+(x) = rho(x) > gamma_2 then V(x) = (1/rho(x) - 1) w^{-1}",
+                "rho > gamma_2 -> V = (1/rho - 1)/w",
+            ),
+        )
+    ),
+    Claim(
+        "lemma-3.7",
+        "Lemma 3.7 (l:01--10), its construction",
+        "the block B_{k+1} corresponds to a jam of length l_{k+1} and ... all particles to the "
+        "left of this jam lie in the segment x[1, n_k] ... Therefore by Theorem 2.1 all these "
+        "particles belong to the basin of attraction of this jam and hence will join it",
+        f"{LINE_FORM}; the construction's first blocks B_1 = 1 particle, B_2 = w holes, "
+        "B_3 = w^(1+w) particles (when they fit in max_sites); every particle left of B_3 is "
+        "in its basin (spec.basin_by_dynamics)",
+        Domain(
+            LINE, (HALF, THIRD, F(1, 4)), V1, 90, below_one, is_one, True,
+            construction=lemma_3_7_construction,
+        ),
+        lemma_3_7,
+        ("exhaustive",),
+    ),
+    Claim(
+        "thm-4.1-count",
+        "Theorem 4.1 (t:instability), proof",
+        "by Theorem 2.1 we have N = W(y[n_i - N + 1, n_i]) + [W(y[n_i - N + 1, n_i])/w] = "
+        "w M + M",
+        f"{JAM_FORM}; for jams led by a particle of velocity 0, N = m - k + 1 sites and M "
+        "particles of the printed basin x[k, m]",
+        line_domain(a_ok=below_one),
+        thm_4_1_count,
+        ("exhaustive", "random", "symbolic"),
+        ("thm-4.1-count",),
+    ),
+    Claim(
+        "thm-4.1",
+        "Theorem 4.1 (t:instability), its construction",
+        "Since tilde n_i is the point of a local maximum, the site tilde n_i is the leading "
+        "point of some jam in y. Our claim is that the BA of this jam covers the entire segment "
+        "[tilde n_{i-1} + 1, tilde n_i].",
+        f"{LINE_FORM}; x with every particle at velocity 1 (so V = 1); n_1 the first local "
+        "maximum over particle sites of rho(x[0, k]) above gamma_1; y = x with y_{n_1} = 0; "
+        "the basin of y's jam led at n_1 (spec.basin_by_dynamics) holds every particle of "
+        "x[0, n_1]",
+        line_domain(a_ok=below_one, jam=False, max_sites=10, instance_ok=free_with_peak),
+        instability,
+        ("exhaustive", "random"),
+    ),
+    Claim(
+        "thm-4.2",
+        "Theorem 4.2 (t:stability), its block configuration and constants A, B",
+        "Choose positive integers N, M large enough such that gamma_1 < M/(N+M) < gamma_2 and "
+        "consider a spatially periodic configuration x whose main period x[1, N+M] consists of "
+        "N consecutive holes and M consecutive particles having zero velocities ... A := "
+        "[((w+1) rho - 1)/(w - 1) B] ... B := 2k(N+M) ... if a configuration y differs from x "
+        "at most at A sites in any segment of length B then y is also regular",
+        f"{CYCLE_FORM}; k = 1: every admissible ring of length B = 2(N+M) <= max_sites that "
+        "differs from the block configuration x in at most A sites (changed sites on the grid "
+        "of multiples of 1/q), x itself ultimately jammed and A >= 1, is ultimately jammed",
+        Domain(
+            RING, (THIRD, HALF), V1, 10, below_one, is_one,
+            construction=stability_construction,
+        ),
+        stability,
+        ("exhaustive", "random"),
+    ),
+    Claim(
+        "jam-growth",
+        "Section 4, after Theorem 4.2",
+        "after each iteration a new particle joins this jam from the left while only once per "
+        "two iterations the leading particle leaves the jam, which proves its linear growth",
+        f"{LINE_FORM}; velocity 1 on the even sites 0..2K, 0 at site 2K (2K + 1 <= max_sites); "
+        "for "
+        "t < K one particle joins per step and the leader leaves at every second step",
+        Domain(LINE, (HALF,), V1, 25, jam_claim=True, construction=growth_construction),
+        linear_growth,
+        ("exhaustive",),
+    ),
+    *(
+        Claim(
+            f"signed-nonnegative:{reading}",
+            "Section 1, before (e:adm-pos)",
+            "Due to the constant acceleration after a finite time (of order v/a) all particles "
+            "will start moving in the same (positive) direction.",
+            "signed configurations (spec.signed_step, reading "
+            f"'{reading}') of at most max_sites particles in a window of 2 max_sites sites; "
+            "every velocity is >= 0 after at most ceil(v/a) steps",
+            Domain(
+                LINE, (HALF, THIRD, ONE), V12, 3, signed=True,
+                instance_ok=signed_ok,
+            ),
+            signed_nonnegative(reading),
+            ("exhaustive", "random"),
+        )
+        for reading in ("figure", "literal")
+    ),
+    *(
+        Claim(
+            f"signed-adm-preservation:{reading}",
+            "(e:adm) after (e:dyn-adm1)-(e:adm-cor2)",
+            "It is straightforward to check that after these corrections the configuration of "
+            "particles becomes admissible.",
+            f"signed configurations (spec.signed_step, reading '{reading}'); the step is "
+            "admissible (e:adm)",
+            Domain(LINE, (HALF, THIRD, ONE), V12, 3, signed=True, instance_ok=signed_ok),
+            signed_adm(reading),
+            ("exhaustive", "random", "symbolic"),
+            (f"signed-adm-preservation:{reading}", f"signed-collision:{reading}"),
+        )
+        for reading in ("figure", "literal")
+    ),
+)
+
+CLAIMS += (
+    Claim(
+        "mass-conservation:signed",
+        "(eq:mass-cons), footnote: velocities of both signs",
+        "but in order to be valid in the original setting with velocities of both signs we "
+        "put 2 here",
+        "signed configurations (spec.signed_step, reading 'figure'); every segment of the "
+        "sites involved changes its number of particles by at most 2",
+        Domain(LINE, (HALF, THIRD, ONE), V12, 3, signed=True, instance_ok=signed_ok),
+        signed_mass,
+        ("exhaustive", "random", "symbolic"),
+        ("mass-conservation:signed",),
+    ),
+)
+
+BY_ID: dict[str, Claim] = {c.id: c for c in CLAIMS}
+
+#: Statements with no finite form, and why (docs/CLAIMS.md lists them).
+NO_FINITE_FORM: tuple[tuple[str, str], ...] = (
+    (
+        "Lemma 3.4 (l:reg-necessity) and its Corollary",
+        "they need Reg(x) > 0, i.e. defects growing linearly along infinitely many holes; every "
+        "space-periodic configuration is regular and a finite window has no infinite life-time "
+        "jam, so no finite configuration satisfies the hypothesis",
+    ),
+    (
+        "Lemma 3.6 (l:reg-prop) (a)-(c)",
+        "Reg-bar(x) = limsup |G_k|/m_k over infinitely many gaps between infinite life-time jams; "
+        "on a ring |G_k| is bounded while m_k grows, so Reg-bar = Reg = 0 and (a)-(c) hold "
+        "trivially; a finite window has no infinite life-time jam",
+    ),
+    (
+        "Lemma 4.1 (l:reg-density)",
+        "a limit along the blocks of an infinite configuration with a density; on a ring block "
+        "lengths are bounded (the limit is 0 trivially) and no finite window can contradict a "
+        "limit",
+    ),
+    (
+        "Lemma 3.5 (l:nec-in-many-jams), first part ('is a necessary one')",
+        "a statement about which hypotheses a proof needs, not about configurations",
+    ),
+    (
+        "Lemma 3.7 (l:01--10), its conclusion rho_- = 0, rho_+ = 1, V_- = 0, V_+ = 1",
+        "lower and upper limits along blocks of lengths w^(n_k), the fourth block already has "
+        "w^(1 + w + w^(1+w)) sites; the construction's jam claim is checked (lemma-3.7)",
+    ),
+    (
+        "Appendix (a), (b) on the segments I_i(t)",
+        "the segments lie between jams with infinite life-times; on the line every jam dissolves "
+        "and the spec tracks jams J(t) on the line only (spec.jam_history), so there is no jam "
+        "J_i(t) on a ring to follow",
+    ),
+    (
+        "Lemma 2.1 (l:inv-den), rho_pm(T x) = rho_pm(x)",
+        "a limit of densities of x[1, n]; its finite content is (eq:mass-cons), checked as "
+        "mass-conservation",
+    ),
+)
+
+
+def iter_claims() -> Iterator[Claim]:
+    yield from CLAIMS
