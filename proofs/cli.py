@@ -1,14 +1,26 @@
-"""``blank-traffic prove [ID ...] [--json FILE] [--timeout SECONDS] [--check-manifest]``:
-run the formal checks, print one table (id, label, verdict, bound, seconds), write the
-JSON report, and compare verdicts and bounds with proofs/manifest.json."""
+"""blank-traffic prove: run the formal checks (z3, sympy) of the paper's claims, the symbolic
+engine of blank-traffic search, and compare what they find with proofs/manifest.json.
+
+Examples:
+  blank-traffic prove --list
+  blank-traffic prove adm-preservation thm-2.1
+  blank-traffic prove --quiet --json proofs-report.json
+
+Each check is proved (for all inputs, by locality), verified-bounded (within the bound
+shown), refuted (a counterexample the spec confirms, printed under the table with the
+command that replays it) or unknown (out of time).  The exit status is 0 when every verdict
+and bound is the manifest's, 1 when one differs, 2 on bad input.
+--write-manifest runs every check and the quick tier of blank-traffic search and rewrites
+proofs/manifest.json.
+"""
 
 from __future__ import annotations
 
 import argparse
-import json
+import math
 import sys
+import textwrap
 import time
-from importlib import resources
 from typing import TYPE_CHECKING, Any
 
 from blank_traffic.spec import ModelError
@@ -17,6 +29,7 @@ if TYPE_CHECKING:
     from .verdicts import Check
 
 Record = dict[str, Any]
+WIDTH = 100
 
 
 def run_check(check: Check, timeout: float) -> Record:
@@ -48,11 +61,15 @@ def run_check(check: Check, timeout: float) -> Record:
 
 
 def load_manifest() -> dict[str, Record]:
-    text = resources.files("blank_traffic.proofs").joinpath("manifest.json").read_text()
-    return {entry["id"]: entry for entry in json.loads(text)["checks"]}
+    """The symbolic entries of proofs/manifest.json by check id."""
+    from blank_traffic.search.manifest import load
+
+    return {e["check"]: e for e in load()["entries"] if e["engine"] == "symbolic"}
 
 
-def manifest_mismatches(records: list[Record], manifest: dict[str, Record], complete: bool):
+def manifest_mismatches(
+    records: list[Record], manifest: dict[str, Record], complete: bool
+) -> list[str]:
     """Lines naming every verdict or bound that differs from the manifest."""
     problems = []
     for record in records:
@@ -71,62 +88,189 @@ def manifest_mismatches(records: list[Record], manifest: dict[str, Record], comp
     return problems
 
 
-def table(records: list[Record]) -> list[str]:
-    head = ("id", "label", "verdict", "bound", "seconds")
-    rows = [head] + [
-        (r["id"], r["label"], r["verdict"], r["bound"], f"{r['seconds']:.2f}") for r in records
-    ]
-    widths = [max(len(row[c]) for row in rows) for c in range(4)]
+def widths(records: list[Record]) -> tuple[int, int, int, int]:
+    """Column widths (id, verdict, label, bound) that keep a row within 100 columns."""
+    ids = max([2, *(len(r["id"]) for r in records)])
+    verdict = max([len("verdict"), *(len(r["verdict"]) for r in records)])
+    rest = WIDTH - ids - verdict - 7 - 2 * 4
+    label = max(12, rest // 2)
+    return ids, verdict, label, max(12, rest - label)
+
+
+def record_rows(record: Record, cols: tuple[int, int, int, int]) -> list[str]:
+    """One check's rows: id, verdict and seconds on the first, label and bound wrapped."""
+    ids, verdict, label_w, bound_w = cols
+    labels = textwrap.wrap(record["label"], label_w) or [""]
+    bounds = textwrap.wrap(record["bound"], bound_w) or [""]
     out = []
-    for row in rows:
-        cells = [row[c].ljust(widths[c]) for c in range(4)] + [row[4].rjust(7)]
+    for n in range(max(len(labels), len(bounds))):
+        first = n == 0
+        cells = [
+            (record["id"] if first else "").ljust(ids),
+            (record["verdict"] if first else "").ljust(verdict),
+            (labels[n] if n < len(labels) else "").ljust(label_w),
+            (bounds[n] if n < len(bounds) else "").ljust(bound_w),
+            f"{record['seconds']:7.2f}" if first else "",
+        ]
         out.append("  ".join(cells).rstrip())
     return out
 
 
+def counterexample_lines(record: Record) -> list[str]:
+    """Under a refuted check: its counterexample in the paper's notation and the command
+    that replays it."""
+    from blank_traffic.search.cli import describe_instance, replay_command
+    from blank_traffic.search.engines import as_instance
+
+    cx = record["counterexample"]
+    if cx is None:
+        return []
+    inst = as_instance(cx)
+    reading = record["id"].rsplit(":", 1)[-1] if inst.particles is not None else None
+    extra = f", segment [{cx['segment'][0]}, {cx['segment'][1]}]" if "segment" in cx else ""
+    extra += f", t <= {cx['steps']}" if "steps" in cx else ""
+    return [
+        f"    counterexample: {describe_instance(inst)}{extra}",
+        f"    replay: {replay_command(inst, reading)}",
+    ]
+
+
+def table(records: list[Record]) -> list[str]:
+    """The table, at most 100 columns, with each refuted check's counterexample under it."""
+    cols = widths(records)
+    ids, verdict, label_w, bound_w = cols
+    head = "  ".join(
+        [
+            "id".ljust(ids),
+            "verdict".ljust(verdict),
+            "label".ljust(label_w),
+            "bound".ljust(bound_w),
+            "seconds",
+        ]
+    )
+    out = [head]
+    for r in records:
+        out += record_rows(r, cols)
+        out += counterexample_lines(r)
+    return out
+
+
 def selected(ids: list[str]) -> list[Check]:
+    """The checks named (check ids, or claim ids standing for all their checks)."""
+    from blank_traffic.search.registry import BY_ID as CLAIMS
+
     from .checks import BY_ID, CHECKS  # z3 and sympy load only when checks run
 
-    unknown = [i for i in ids if i not in BY_ID]
+    chosen: list[Check] = []
+    unknown = []
+    for i in ids:
+        if i in BY_ID:
+            chosen.append(BY_ID[i])
+        elif i in CLAIMS and CLAIMS[i].symbolic:
+            chosen += [BY_ID[c] for c in CLAIMS[i].symbolic]
+        else:
+            unknown.append(i)
     if unknown:
-        raise ModelError(f"no check named {', '.join(unknown)}; the checks are: {', '.join(BY_ID)}")
-    return [BY_ID[i] for i in ids] if ids else list(CHECKS)
+        raise ModelError(
+            f"no check named {', '.join(unknown)}; blank-traffic prove --list shows the checks: "
+            f"{', '.join(BY_ID)}"
+        )
+    return chosen if ids else list(CHECKS)
+
+
+def check_timeout(value: float) -> float:
+    """A positive finite number of seconds (inf, nan and 1e309 are refused)."""
+    if not math.isfinite(value) or value <= 0:
+        raise ModelError(f"--timeout must be a positive finite number of seconds, got {value}")
+    return value
+
+
+def list_lines() -> list[str]:
+    """``prove --list``: each check's id, its claim and label."""
+    from blank_traffic.search.manifest import claim_of_check
+
+    from .checks import CHECKS
+
+    owner = claim_of_check()
+    width = max(len(c.id) for c in CHECKS)
+    out = []
+    for c in CHECKS:
+        text = f"{c.label} (claim {owner.get(c.id, '-')})"
+        lines = textwrap.wrap(text, WIDTH - width - 2) or [""]
+        out.append(f"{c.id.ljust(width)}  {lines[0]}")
+        out += [" " * (width + 2) + line for line in lines[1:]]
+    return out
 
 
 def cmd_prove(args: argparse.Namespace) -> int:
-    if args.timeout <= 0:
-        raise ModelError(f"--timeout must be positive, got {args.timeout}")
+    from blank_traffic.output import check_writable, provenance, write_json
+
+    timeout = check_timeout(args.timeout)
+    if args.json:
+        check_writable(args.json, "--json")
+    if args.list:
+        for line in list_lines():
+            print(line)
+        return 0
+    if args.write_manifest:
+        if args.ids:
+            raise ModelError("--write-manifest runs every check; drop the ids")
+        return write_manifest(timeout)
     checks = selected(args.ids)
     records = []
     for check in checks:
-        records.append(run_check(check, args.timeout))
-        print(f"  {check.id}: {records[-1]['verdict']}", file=sys.stderr, flush=True)
-    for line in table(records):
-        print(line)
-    print(f"total {sum(r['seconds'] for r in records):.2f} s")
+        records.append(run_check(check, timeout))
+        if not args.quiet:
+            print(f"  {check.id}: {records[-1]['verdict']}", file=sys.stderr, flush=True)
+    problems = manifest_mismatches(records, load_manifest(), complete=not args.ids)
+    failing = {p.split(":", 1)[0] for p in problems} if args.quiet else None
+    shown = [
+        r for r in records if failing is None or r["id"] in failing or r["verdict"] == "unknown"
+    ]
+    if shown or not args.quiet:
+        for line in table(shown):
+            print(line)
+    if not args.quiet:
+        print(f"total {sum(r['seconds'] for r in records):.2f} s")
     if args.json:
-        with open(args.json, "w", encoding="utf-8") as handle:
-            json.dump(records, handle, indent=2)
-            handle.write("\n")
-    if args.check_manifest:
-        problems = manifest_mismatches(records, load_manifest(), complete=not args.ids)
-        if problems:
-            for line in problems:
-                print(f"blank-traffic prove: manifest mismatch: {line}", file=sys.stderr)
-            print(
-                "blank-traffic prove: a verdict or bound changed; if that is intended, "
-                "update proofs/manifest.json with it",
-                file=sys.stderr,
-            )
-            return 1
+        write_json(args.json, {"provenance": provenance(), "checks": records})
+    for line in problems:
+        print(f"blank-traffic prove: manifest mismatch: {line}", file=sys.stderr)
+    if problems:
+        print(
+            "blank-traffic prove: a verdict or bound changed; if that is intended, rerun "
+            "blank-traffic prove --write-manifest",
+            file=sys.stderr,
+        )
+        return 1
+    return 0
+
+
+def write_manifest(timeout: float) -> int:
+    """Every check and the search's quick tier, written to proofs/manifest.json."""
+    from blank_traffic.search import manifest
+
+    entries = manifest.run_symbolic(timeout, log=sys.stderr)
+    unknown = [e["check"] for e in entries if e["verdict"] == "unknown"]
+    if unknown:
+        raise ModelError(f"--write-manifest: {', '.join(unknown)} ran out of time; raise --timeout")
+    entries += manifest.run_search_tier("quick", log=sys.stderr)
+    data = {"comment": "", "schema": "manifest.schema.json", "entries": entries}
+    manifest.validate(data)
+    manifest.write(entries)
+    print(f"wrote {manifest.MANIFEST} ({len(entries)} entries)")
     return 0
 
 
 def register(parser: argparse.ArgumentParser) -> None:
     """Fill the ``prove`` sub-command's parser."""
     parser.description = __doc__
-    parser.add_argument("ids", nargs="*", metavar="ID", help="checks to run (default: all)")
-    parser.add_argument("--json", metavar="FILE", help="write the report as JSON to FILE")
+    parser.formatter_class = argparse.RawDescriptionHelpFormatter
+    parser.add_argument(
+        "ids", nargs="*", metavar="ID", help="checks (or claims) to run (default: all; see --list)"
+    )
+    parser.add_argument("--list", action="store_true", help="list the checks with their labels")
+    parser.add_argument("--json", metavar="FILE", help="write the report with provenance as JSON")
     parser.add_argument(
         "--timeout",
         type=float,
@@ -134,9 +278,15 @@ def register(parser: argparse.ArgumentParser) -> None:
         metavar="SECONDS",
         help="time budget of each check; a check out of time is 'unknown' (default 300)",
     )
+    parser.add_argument("--quiet", action="store_true", help="print only checks that fail")
     parser.add_argument(
         "--check-manifest",
         action="store_true",
-        help="fail when a verdict or bound differs from proofs/manifest.json",
+        help="kept for scripts: the comparison with proofs/manifest.json always runs",
+    )
+    parser.add_argument(
+        "--write-manifest",
+        action="store_true",
+        help="run every check and the search quick tier, rewrite proofs/manifest.json",
     )
     parser.set_defaults(run=cmd_prove)

@@ -65,7 +65,9 @@ def user_claim(spec_text: str, max_sites: int | None) -> Claim:
 
     module_name, sep, name = spec_text.partition(":")
     if not sep or not module_name or not name:
-        raise ModelError(f"--claim: expected MODULE:NAME, e.g. my_module:my_claim, got {spec_text!r}")
+        raise ModelError(
+            f"--claim: expected MODULE:NAME, e.g. my_module:my_claim, got {spec_text!r}"
+        )
     if "" not in sys.path:
         sys.path.insert(0, "")
     try:
@@ -100,7 +102,9 @@ def find_claim(args: argparse.Namespace) -> Claim:
     if args.claim_ref is not None:
         return user_claim(args.claim_ref, args.max_sites)
     if args.claim is None:
-        raise ModelError("search needs a CLAIM (see blank-traffic search --list) or --claim MODULE:NAME")
+        raise ModelError(
+            "search needs a CLAIM (see blank-traffic search --list) or --claim MODULE:NAME"
+        )
     if args.claim not in BY_ID:
         raise ModelError(f"no claim named {args.claim}; blank-traffic search --list shows them all")
     return BY_ID[args.claim]
@@ -128,7 +132,8 @@ def notation(inst: Instance) -> str:
     from blank_traffic.spec import render, render_signed
 
     if inst.particles is not None:
-        return render_signed(inst.particles, inst.a, sep=" ")
+        sites = [i for i, _ in inst.particles] or [0]
+        return render_signed(inst.particles, inst.a, min(sites), max(sites) + 1, sep=" ")
     return render(inst.config, inst.a, sep=" ")
 
 
@@ -239,7 +244,9 @@ def cmd_search(args: argparse.Namespace) -> int:
 
         if args.json:
             check_writable(args.json, "--json")
-        return run_tier(args.tier, check=args.check_manifest, json_path=args.json, scheduler=args.scheduler)
+        return run_tier(
+            args.tier, check=args.check_manifest, json_path=args.json, scheduler=args.scheduler
+        )
     budget = check_budget(args.budget)
     a_values = parse_values(args.a, "--a")
     v_values = parse_values(args.v, "--v")
@@ -278,7 +285,9 @@ def register(parser: argparse.ArgumentParser) -> None:
     parser.description = __doc__
     parser.formatter_class = argparse.RawDescriptionHelpFormatter
     parser.add_argument("claim", nargs="?", metavar="CLAIM", help="a claim id (see --list)")
-    parser.add_argument("--list", action="store_true", help="list every claim: id, engines, label, sentence")
+    parser.add_argument(
+        "--list", action="store_true", help="list every claim: id, engines, label, sentence"
+    )
     parser.add_argument(
         "--claim",
         dest="claim_ref",
@@ -286,24 +295,38 @@ def register(parser: argparse.ArgumentParser) -> None:
         help="your own claim: a function of one Instance returning a bool, or a Claim",
     )
     parser.add_argument(
-        "--engine", choices=["exhaustive", "random", "symbolic"], help="engine (default: the claim's first)"
+        "--engine",
+        choices=["exhaustive", "random", "symbolic"],
+        help="engine (default: the claim's first)",
     )
     parser.add_argument("--max-sites", type=int, metavar="N", help="largest configuration searched")
     parser.add_argument("--a", metavar="LIST", help="accelerations searched, e.g. 1/2,1/3")
     parser.add_argument("--v", metavar="LIST", help="maximal velocities searched, e.g. 1,2")
-    parser.add_argument("--budget", type=float, metavar="SECONDS", help="time limit; out of time is 'unknown'")
+    parser.add_argument(
+        "--budget", type=float, metavar="SECONDS", help="time limit; out of time is 'unknown'"
+    )
     parser.add_argument("--json", metavar="FILE", help="write the result with provenance as JSON")
     parser.add_argument(
-        "--scheduler", metavar="ADDRESS", help="run exhaustive shards on a Dask cluster, e.g. tcp://host:8786"
+        "--scheduler",
+        metavar="ADDRESS",
+        help="run exhaustive shards on a Dask cluster, e.g. tcp://host:8786",
     )
     parser.add_argument("--seed", type=int, default=20050411, help="seed of the random engine")
-    parser.add_argument("--examples", type=int, metavar="N", help="examples of the random engine (default 300)")
+    parser.add_argument(
+        "--examples", type=int, metavar="N", help="examples of the random engine (default 300)"
+    )
     parser.add_argument(
         "--all", action="store_true", help="run every claim with every search engine (see --tier)"
     )
-    parser.add_argument("--tier", choices=["quick", "full"], default="quick", help="bounds of --all")
     parser.add_argument(
-        "--check-manifest", action="store_true", help="with --all: fail when a result differs from proofs/manifest.json"
+        "--tier", choices=["quick", "full"], default="quick", help="bounds of --all"
     )
-    parser.add_argument("--write-claims", metavar="FILE", help="write docs/CLAIMS.md from the registry")
+    parser.add_argument(
+        "--check-manifest",
+        action="store_true",
+        help="with --all: fail when a result differs from proofs/manifest.json",
+    )
+    parser.add_argument(
+        "--write-claims", metavar="FILE", help="write docs/CLAIMS.md from the registry"
+    )
     parser.set_defaults(run=cmd_search)

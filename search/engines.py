@@ -78,7 +78,11 @@ def parameters(
 
 
 def describe(
-    claim: Claim, engine: str, max_sites: int, avals: tuple[Fraction, ...], vvals: tuple[Fraction, ...]
+    claim: Claim,
+    engine: str,
+    max_sites: int,
+    avals: tuple[Fraction, ...],
+    vvals: tuple[Fraction, ...],
 ) -> str:
     """The domain searched, as text."""
     dom = claim.domain
@@ -146,7 +150,9 @@ def search_listed(
     with Progress(len(instances), f"search {claim.id}") as bar:
         for inst in instances:
             if budget.expired():
-                return Result(claim.id, "exhaustive", "unknown", domain, count, elapsed(start), None)
+                return Result(
+                    claim.id, "exhaustive", "unknown", domain, count, elapsed(start), None
+                )
             count += 1
             bar.update()
             if not claim.holds(inst):
@@ -178,7 +184,9 @@ def search_exhaustive(
         from . import exhaustive
     except ImportError as err:  # pragma: no cover - until the engine lands
         raise ModelError(f"the exhaustive engine is not available here ({err})") from None
-    result = exhaustive.search(claim, max_sites, avals, vvals, scheduler=scheduler, budget=budget.seconds)
+    result = exhaustive.search(
+        claim, max_sites, avals, vvals, scheduler=scheduler, budget=budget.seconds
+    )
     if result.counterexample is not None:
         replayed(claim, result.counterexample)
     return result
@@ -236,7 +244,9 @@ def search_random(
     from hypothesis.errors import NoSuchExample, Unsatisfiable
 
     start = time.monotonic()
-    domain = describe(claim, "random", max_sites, avals, vvals) + f", {examples} examples, seed {seed}"
+    domain = (
+        describe(claim, "random", max_sites, avals, vvals) + f", {examples} examples, seed {seed}"
+    )
     count = 0
 
     def fails(inst: Instance) -> bool:
@@ -324,7 +334,9 @@ def search_symbolic(claim: Claim, budget: Budget) -> tuple[Result, list[dict[str
     start = time.monotonic()
     records = []
     for ident in claim.symbolic:
-        remaining = 300.0 if budget.seconds is None else budget.seconds - (time.monotonic() - budget.start)
+        remaining = (
+            300.0 if budget.seconds is None else budget.seconds - (time.monotonic() - budget.start)
+        )
         records.append(run_check(BY_ID[ident], max(remaining, 0.001)))
     verdicts = [r["verdict"] for r in records]
     refuted = [r for r in records if r["verdict"] == "refuted"]
@@ -370,7 +382,9 @@ def run(
     limit = Budget(budget)
     if engine == "symbolic":
         if max_sites is not None or a_values is not None or v_values is not None:
-            raise ModelError("--engine symbolic: the checks have their own bounds; drop --max-sites, --a, --v")
+            raise ModelError(
+                "--engine symbolic: the checks have their own bounds; drop --max-sites, --a, --v"
+            )
         return search_symbolic(claim, limit)[0]
     if engine == "random":
         return search_random(claim, sites, avals, vvals, limit, examples, seed)

@@ -264,9 +264,9 @@ def ba_moves(cond: str, what: str) -> Callable[[Instance], bool]:
             return True
         (x0, (n0, m0)), (x1, (n1, m1)) = hist[0], hist[1]
         if what == "weight":
-            return basin_weight(x1, n1, m1, inst.a, cond) == basin_weight(
-                x0, n0, m0, inst.a, cond
-            ) - 1
+            return (
+                basin_weight(x1, n1, m1, inst.a, cond) == basin_weight(x0, n0, m0, inst.a, cond) - 1
+            )
         k0, k1 = basin(x0, n0, m0, inst.a, cond), basin(x1, n1, m1, inst.a, cond)
         return k0 is None or k1 is None or k1 == k0 + 1
 
@@ -568,7 +568,7 @@ def growth_construction(a: Fraction, v: Fraction, max_sites: int) -> tuple[Insta
 
 
 def linear_growth(inst: Instance) -> bool:
-    """"after each iteration a new particle joins this jam from the left while only once per
+    """ "after each iteration a new particle joins this jam from the left while only once per
     two iterations the leading particle leaves": for t < K each step one particle joins, and
     the leader leaves at every second step."""
     hist = history(inst)
@@ -597,7 +597,7 @@ def lemma_3_7_construction(a: Fraction, v: Fraction, max_sites: int) -> tuple[In
 
 
 def lemma_3_7(inst: Instance) -> bool:
-    """"all particles to the left of this jam lie in x[1, n_k] ... by Theorem 2.1 all these
+    """ "all particles to the left of this jam lie in x[1, n_k] ... by Theorem 2.1 all these
     particles belong to the basin of attraction of this jam and hence will join it"."""
     from blank_traffic.spec import basin_by_dynamics
 
@@ -634,7 +634,7 @@ def signed_nonnegative(reading: str) -> Callable[[Instance], bool]:
 
 
 def signed_adm(reading: str) -> Callable[[Instance], bool]:
-    """"after these corrections the configuration of particles becomes admissible" (e:adm)."""
+    """ "after these corrections the configuration of particles becomes admissible" (e:adm)."""
 
     def holds(inst: Instance) -> bool:
         particles = inst.particles or ()
@@ -989,7 +989,11 @@ CLAIMS: tuple[Claim, ...] = (
             ("exhaustive", "random"),
         )
         for part, text, form in (
-            ("a", "(a) rho_+(x) < gamma_1 := (1 + w v)^{-1} then V(x) = v", "rho < gamma_1 -> V = 1"),
+            (
+                "a",
+                "(a) rho_+(x) < gamma_1 := (1 + w v)^{-1} then V(x) = v",
+                "rho < gamma_1 -> V = 1",
+            ),
             (
                 "b",
                 "(b) rho_-(x) > gamma_1 and x is not ultimately jammed (hence rho_-(x) < "
@@ -1019,7 +1023,13 @@ CLAIMS: tuple[Claim, ...] = (
         "B_3 = w^(1+w) particles (when they fit in max_sites); every particle left of B_3 is "
         "in its basin (spec.basin_by_dynamics)",
         Domain(
-            LINE, (HALF, THIRD, F(1, 4)), V1, 90, below_one, is_one, True,
+            LINE,
+            (HALF, THIRD, F(1, 4)),
+            V1,
+            90,
+            below_one,
+            is_one,
+            True,
             construction=lemma_3_7_construction,
         ),
         lemma_3_7,
@@ -1028,8 +1038,7 @@ CLAIMS: tuple[Claim, ...] = (
     Claim(
         "thm-4.1-count",
         "Theorem 4.1 (t:instability), proof",
-        "by Theorem 2.1 we have N = W(y[n_i - N + 1, n_i]) + [W(y[n_i - N + 1, n_i])/w] = "
-        "w M + M",
+        "by Theorem 2.1 we have N = W(y[n_i - N + 1, n_i]) + [W(y[n_i - N + 1, n_i])/w] = w M + M",
         f"{JAM_FORM}; for jams led by a particle of velocity 0, N = m - k + 1 sites and M "
         "particles of the printed basin x[k, m]",
         line_domain(a_ok=below_one),
@@ -1063,7 +1072,12 @@ CLAIMS: tuple[Claim, ...] = (
         "differs from the block configuration x in at most A sites (changed sites on the grid "
         "of multiples of 1/q), x itself ultimately jammed and A >= 1, is ultimately jammed",
         Domain(
-            RING, (THIRD, HALF), V1, 10, below_one, is_one,
+            RING,
+            (THIRD, HALF),
+            V1,
+            10,
+            below_one,
+            is_one,
             construction=stability_construction,
         ),
         stability,
@@ -1091,7 +1105,11 @@ CLAIMS: tuple[Claim, ...] = (
             f"'{reading}') of at most max_sites particles in a window of 2 max_sites sites; "
             "every velocity is >= 0 after at most ceil(v/a) steps",
             Domain(
-                LINE, (HALF, THIRD, ONE), V12, 3, signed=True,
+                LINE,
+                (HALF, THIRD, ONE),
+                V12,
+                3,
+                signed=True,
                 instance_ok=signed_ok,
             ),
             signed_nonnegative(reading),

@@ -18,9 +18,13 @@ from blank_traffic.proofs.verdicts import BOUNDED, PROVED, REFUTED, UNKNOWN, Bud
 
 from blank_traffic import spec
 
-MANIFEST = json.loads(
-    resources.files("blank_traffic.proofs").joinpath("manifest.json").read_text()
-)["checks"]
+MANIFEST = [
+    dict(e, id=e["check"])
+    for e in json.loads(
+        resources.files("blank_traffic.proofs").joinpath("manifest.json").read_text()
+    )["entries"]
+    if e["engine"] == "symbolic"
+]
 REFUTED_IN_MANIFEST = [e for e in MANIFEST if e["verdict"] == REFUTED]
 QUICK_REFUTED = [
     "signed-adm-preservation:literal",
