@@ -278,13 +278,18 @@ def domain_text(
     """'<boundary> instances of at most N sites, a in {...}, v in {...}, velocities on the
     1/q grid (<n> instances)'."""
     qs = sorted({en.grid_q(a, v_s) for a in a_s})
-    kinds = {"line": "line windows", "ring": "rings up to rotation"}
-    boundary = " and ".join(kinds[b] for b in claim.domain.boundaries)
+    kinds = {
+        "line": "windows with particles at the first and last site",
+        "ring": "rings one per rotation",
+    }
+    boundary = " and ".join(claim.domain.boundaries)
+    shapes = "; ".join(kinds[b] for b in claim.domain.boundaries)
     per_jam = ", one instance per jam" if claim.domain.jam_claim else ""
     return (
-        f"{boundary} instances of at most {sites} sites, a in {{{', '.join(map(str, a_s))}}}, "
-        f"v in {{{', '.join(map(str, v_s))}}}, velocities on the 1/q grid "
-        f"(q = {', '.join(map(str, qs))}){per_jam}{note} ({count} instances)"
+        f"{boundary} instances of at most {sites} sites ({shapes}), "
+        f"a in {{{', '.join(map(str, a_s))}}}, v in {{{', '.join(map(str, v_s))}}}, "
+        f"velocities on the 1/q grid (q = {', '.join(map(str, qs))}){per_jam}{note} "
+        f"({count} instances)"
     )
 
 
@@ -424,3 +429,8 @@ def finish(
         return Result(claim.id, ENGINE, "unknown", text, state.instances, seconds, None)
     text = domain_text(claim, sites, a_s, v_s, state.instances)
     return Result(claim.id, ENGINE, "no-counterexample", text, state.instances, seconds, None)
+
+
+#: Fast paths of ring claims (``search.kernels``): admissibility kept by T, order kept by sigma.
+ADM_PRESERVATION = FastPath("adm_preservation")
+ORDER_KEPT = FastPath("order_kept")

@@ -191,26 +191,37 @@ def ceil_div(num, den):
 def lifetime(row, m, p, q, vq, pos, vel):
     """``spec.lifetime`` of the jam led by site m (horizon w (m + 1)), or NONE: the number
     of t = 0, 1, ... with J(t) non-empty, J(t+1) led by m(t) while that particle stays a
-    jam site (0 <= x < 1) and otherwise by the particle at m(t) - 1 if it is one."""
+    jam site (0 <= x < 1) and otherwise by the particle at m(t) - 1 if it is one.
+
+    Only the particles up to the current leader are moved: the leader stands still
+    (velocity < 1) and the particle ahead of it is at least 2 sites on (x_{m+1} is a hole
+    or has velocity >= 1, e:jam-def2, and a leader that leaves moves >= 1 site), so its
+    room is >= 1 and A gives it min(x + a, v) whatever lies ahead; nothing ahead of the
+    leader reaches the particles behind it before it leaves.  Tested against the spec."""
     count = 0
-    lead = -1
-    for i in range(row.shape[0]):
+    for i in range(m + 1):
         if row[i] >= 0:
             pos[count] = i
             vel[count] = row[i]
-            if i == m:
-                lead = count
             count += 1
+    lead = count - 1  # the particle at m
     limit = ceil_div(q, p) * (m + 1)
     site = m
     alive = 0
     for _ in range(limit + 1):
         alive += 1
-        line_step(pos, vel, count, p, q, vq)
-        if not (pos[lead] == site and vel[lead] < q):
+        # T on particles 0..lead; the leader moves [x] = 0 and has room >= 1
+        cur = pos[0] + vel[0] // q
+        for i in range(lead):
+            nxt = pos[i + 1] + vel[i + 1] // q
+            vel[i] = min(vel[i] + p, (nxt - cur - 1) * q, vq)
+            pos[i] = cur
+            cur = nxt
+        vel[lead] = min(vel[lead] + p, vq)
+        if not vel[lead] < q:
             site -= 1
             lead -= 1
-            if not (lead >= 0 and pos[lead] == site and 0 <= vel[lead] < q):
+            if not (lead >= 0 and pos[lead] == site and vel[lead] < q):
                 break
     return alive if alive <= limit else NONE
 
@@ -359,10 +370,62 @@ def path_theorem_2_1(batch, cond):
     ns = np.ascontiguousarray(batch.jams[:, 0])
     ms = np.ascontiguousarray(batch.jams[:, 1])
     theorem_2_1(
-        batch.windows, batch.rows, ns, ms, batch.p, batch.q, batch.vq, CONDS[cond], life,
-        found, first, weight,
+        batch.windows,
+        batch.rows,
+        ns,
+        ms,
+        batch.p,
+        batch.q,
+        batch.vq,
+        CONDS[cond],
+        life,
+        found,
+        first,
+        weight,
     )
     holds = (life != NONE) & (life == weight)
     if cond == "corrected":
         holds &= found == 1
     return holds.astype(np.int8)
+
+
+@njit(cache=True, parallel=True)
+def ring_order_kept(x, q):
+    """1 where sigma keeps the cyclic order of the particles of ring x[b]: consecutive
+    particles i < i_+ (unwrapped) land on i + [x_i] < i_+ + [x_{i_+}], else 0."""
+    rows, length = x.shape
+    out = np.ones(rows, np.uint8)
+    for b in prange(rows):
+        first = -1
+        prev = -1
+        for s in range(length):
+            if x[b, s] >= 0:
+                if prev >= 0 and not prev + x[b, prev] // q < s + x[b, s] // q:
+                    out[b] = 0
+                if first < 0:
+                    first = s
+                prev = s
+        if prev >= 0 and prev != first:
+            if not prev + x[b, prev] // q < first + length + x[b, first] // q:
+                out[b] = 0
+    return out
+
+
+def path_adm_preservation(batch):
+    """(e:adm-pos) is kept by T on rings: T x (``impl.batch_run``) is admissible."""
+    from blank_traffic.impl import batch_run
+    from blank_traffic.spec import ModelError
+
+    if batch.boundary != "ring" or batch.jams is not None:
+        raise ModelError("the admissibility fast path needs rings, one instance each")
+    after = batch_run(batch.windows, batch.p, batch.q, batch.vq, 1, check=False)
+    return ring_admissible(after, batch.q, batch.vq)[batch.rows].astype(np.int8)
+
+
+def path_order_kept(batch):
+    """sigma (e:maps) keeps the cyclic order of the particles on rings (no overtaking)."""
+    from blank_traffic.spec import ModelError
+
+    if batch.boundary != "ring" or batch.jams is not None:
+        raise ModelError("the particle-order fast path needs rings, one instance each")
+    return ring_order_kept(batch.windows, batch.q)[batch.rows].astype(np.int8)
