@@ -29,6 +29,7 @@ from fractions import Fraction
 from typing import Any
 
 from blank_traffic.spec import ModelError, jams, positive
+
 from blank_traffic.sweep import check_scheduler, sweep
 
 from . import enumerate as en

@@ -11,12 +11,13 @@ from fractions import Fraction as F
 
 import numpy as np
 import pytest
-from blank_traffic import spec
 from blank_traffic.proofs.lifetimes import basin_corrected
 from blank_traffic.search import enumerate as en
 from blank_traffic.search import exhaustive as ex
 from blank_traffic.search import kernels
 from blank_traffic.search.claims import Claim, Domain, Instance
+
+from blank_traffic import spec
 
 
 def grid_values(a: F, v: F, q: int) -> list[F]:
@@ -83,7 +84,7 @@ def test_line_counts_follow_the_transfer_matrix():
     layer is c(n) minus those starting or ending with a hole."""
     grid = en.make_grid(F(1, 2), F(1), 2)
     c = [1, 4]
-    for n in range(2, 15):
+    for _ in range(2, 15):
         c.append(3 * c[-1] + c[-2])
     for n in range(2, 15):
         # strings of n sites; those with a hole first or last: c(n-1) each, both: c(n-2)
