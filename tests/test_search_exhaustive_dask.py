@@ -7,10 +7,11 @@ from __future__ import annotations
 from fractions import Fraction as F
 
 import pytest
-from blank_traffic import spec
 from blank_traffic.proofs.lifetimes import basin_corrected
 from blank_traffic.search import exhaustive as ex
 from blank_traffic.search.claims import Claim, Domain, Instance
+
+from blank_traffic import spec
 
 distributed = pytest.importorskip("distributed")
 
