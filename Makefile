@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: install test verify lint proofs bench clean
+.PHONY: install test verify lint proofs bench clean search-quick search-full
 
 install: $(STAMP)
 
@@ -25,7 +25,16 @@ lint: install
 proofs: install
 	$(BIN)/blank-traffic prove --check-manifest --json proofs-report.json
 
-verify: install lint test proofs
+# The search's quick tier: every claim with its exhaustive and random engines (the symbolic
+# engine is `make proofs`), compared with proofs/manifest.json; at most 3 minutes.
+search-quick: install
+	$(BIN)/blank-traffic search --all --tier quick --check-manifest
+
+# The large tier (a few sites more, more random examples); results in search-full.json.
+search-full: install
+	$(BIN)/blank-traffic search --all --tier full --json search-full.json
+
+verify: install lint test proofs search-quick
 
 bench: install
 	$(BIN)/python bench/run.py

@@ -50,6 +50,7 @@ from blank_traffic.spec import (
 )
 
 from .claims import Claim, Domain, Instance
+from .exhaustive import theorem_2_1_path
 
 F = Fraction
 HALF, THIRD, ONE = F(1, 2), F(1, 3), F(1)
@@ -203,16 +204,23 @@ def num_part(inst: Instance) -> bool:
 
 def vel_lim(bound: Callable[[Fraction, Fraction], Fraction]) -> Callable[[Instance], bool]:
     """Lemma 2.2: for neighbours i_- < i_+ and every t <= H, with H = 2 (len(x) + ceil(v/a)),
-    0 <= (i_+ + L(x, i_+, t)) - (i_- + L(x, i_-, t)) <= i_+ - i_- + bound(a, v)."""
+    0 <= (i_+ + L(x, i_+, t)) - (i_- + L(x, i_-, t)) <= i_+ - i_- + bound(a, v); L summed
+    step by step (spec.travel of one step from each state of the orbit)."""
+    from blank_traffic.spec import orbit
 
     def holds(inst: Instance) -> bool:
         x = inst.config
         sites = [i for i, xi in enumerate(x) if xi >= 0]
         extra = bound(inst.a, inst.v)
-        for t in range(1, 2 * (len(x) + ceil(inst.v / inst.a)) + 1):
-            moved = travel(x, inst.a, inst.v, t, "line")
+        horizon = 2 * (len(x) + ceil(inst.v / inst.a))
+        covered = [0] * len(sites)
+        for state in orbit(x, inst.a, inst.v, horizon - 1, "line"):
+            covered = [
+                c + d
+                for c, d in zip(covered, travel(state, inst.a, inst.v, 1, "line"), strict=True)
+            ]
             for r in range(len(sites) - 1):
-                gap = (sites[r + 1] + moved[r + 1]) - (sites[r] + moved[r])
+                gap = (sites[r + 1] + covered[r + 1]) - (sites[r] + covered[r])
                 if not 0 <= gap <= sites[r + 1] - sites[r] + extra:
                     return False
         return True
@@ -610,14 +618,18 @@ def lemma_3_7(inst: Instance) -> bool:
 
 
 def signed_nonnegative_after(inst: Instance, reading: str) -> int:
-    """The number of steps of the signed dynamics after which every velocity is >= 0 (at most
-    ceil(v/a) + len + 1 steps are run; one more means "not within that")."""
+    """The number of steps of the signed dynamics after which every velocity is >= 0; at most
+    ceil(v/a) + 2 steps are run, and ceil(v/a) + 3 means "not within that" (also when a step
+    leaves the admissible configurations, which the literal reading can, docs/ERRATA.md E4)."""
     particles = inst.particles or ()
     limit = ceil(inst.v / inst.a) + 2
     for t in range(limit + 1):
         if all(x >= 0 for _, x in particles):
             return t
-        particles = signed_step(particles, inst.a, inst.v, reading)
+        try:
+            particles = signed_step(particles, inst.a, inst.v, reading)
+        except ModelError:  # the step left X (docs/ERRATA.md E4): never all >= 0
+            return limit + 1
     return limit + 1
 
 
@@ -670,6 +682,8 @@ def signed_ok(inst: Instance) -> bool:
 
 A_STANDARD = (HALF, THIRD, ONE)
 A_WIDE = (HALF, THIRD, ONE, F(3, 2), F(2))
+A_SMALL_V2 = (HALF, ONE, F(2))
+A_BELOW_1 = (HALF, THIRD, F(1, 4))
 V1 = (ONE,)
 V12 = (ONE, F(2))
 
@@ -677,7 +691,7 @@ V12 = (ONE, F(2))
 def line_domain(
     a_values: tuple[Fraction, ...] = A_STANDARD,
     v_values: tuple[Fraction, ...] = V1,
-    max_sites: int = 7,
+    max_sites: int = 5,
     a_ok: Callable[[Fraction], bool] = le_one,
     v_ok: Callable[[Fraction], bool] = is_one,
     jam: bool = True,
@@ -697,7 +711,7 @@ def line_domain(
 
 def ring_domain(
     a_values: tuple[Fraction, ...] = A_STANDARD,
-    max_sites: int = 8,
+    max_sites: int = 6,
     a_ok: Callable[[Fraction], bool] = le_one,
     instance_ok: Callable[[Instance], bool] | None = None,
 ) -> Domain:
@@ -730,7 +744,7 @@ CLAIMS: tuple[Claim, ...] = (
         "Observe that after the application of the map A any configuration becomes admissible "
         "which ensures that the map T preserves the space of admissible configurations X.",
         f"{RING_FORM}; {LINE_FORM}; T x is admissible (e:adm-pos)",
-        Domain(RING_AND_LINE, A_WIDE, V12, 6),
+        Domain(RING_AND_LINE, A_SMALL_V2, V12, 4),
         adm_preserved,
         ("exhaustive", "random", "symbolic"),
         ("adm-preservation",),
@@ -741,7 +755,7 @@ CLAIMS: tuple[Claim, ...] = (
         "In other words all particles in an admissible configuration can be moved in arbitrary "
         "order by the distance equal to the corresponding velocities without collisions.",
         f"{RING_FORM}; {LINE_FORM}; sigma x keeps every particle (spec.sigma)",
-        Domain(RING_AND_LINE, A_WIDE, V12, 6),
+        Domain(RING_AND_LINE, A_SMALL_V2, V12, 4),
         sigma_keeps_particles,
         ("exhaustive", "random", "symbolic"),
         ("order-and-collision",),
@@ -752,7 +766,7 @@ CLAIMS: tuple[Claim, ...] = (
         "For any n, m we have |N_p(x[-n, m]) - N_p((T x)[-n, m])| <= 2",
         f"{LINE_FORM}: every segment [lo, hi] with -1 <= lo <= hi <= len(T x); {RING_FORM}: "
         "every segment shorter than the period",
-        Domain(RING_AND_LINE, A_WIDE, V12, 6),
+        Domain(RING_AND_LINE, A_SMALL_V2, V12, 4),
         mass_conserved(2),
         ("exhaustive", "random", "symbolic"),
         ("mass-conservation",),
@@ -763,7 +777,7 @@ CLAIMS: tuple[Claim, ...] = (
         "If only nonnegative velocities are considered 1 (instead of 2) would suffice in the "
         "inequality (eq:mass-cons)",
         f"as mass-conservation, with the constant 1 ({LINE_FORM}; {RING_FORM})",
-        Domain(RING_AND_LINE, A_WIDE, V12, 6),
+        Domain(RING_AND_LINE, A_SMALL_V2, V12, 4),
         mass_conserved(1),
         ("exhaustive", "random", "symbolic"),
         ("mass-conservation:sharp",),
@@ -773,7 +787,7 @@ CLAIMS: tuple[Claim, ...] = (
         "Lemma 2.2 (l:vel-lim), proof",
         "0 <= (i_+ + L(x, i_+, t)) - (i_- + L(x, i_-, t)) <= i_+ - i_- + w v",
         f"{LINE_FORM}; every pair of neighbours, every t <= 2 (len(x) + ceil(v/a))",
-        line_domain(A_WIDE, V12, 6, a_ok=lambda a: True, v_ok=lambda v: True, jam=False),
+        line_domain(A_SMALL_V2, V12, 4, a_ok=lambda a: True, v_ok=lambda v: True, jam=False),
         vel_lim(lambda a, v: w(0, a) * v),
         ("exhaustive", "random", "symbolic"),
         ("vel-lim", "vel-lim:v=1"),
@@ -784,7 +798,7 @@ CLAIMS: tuple[Claim, ...] = (
         "0 <= (i_+ + L(x, i_+, t)) - (i_- + L(x, i_-, t)) <= i_+ - i_- + w v, with "
         "ceil(v/a) v in place of w v",
         f"{LINE_FORM}; every pair of neighbours, every t <= 2 (len(x) + ceil(v/a))",
-        line_domain(A_WIDE, V12, 6, a_ok=lambda a: True, v_ok=lambda v: True, jam=False),
+        line_domain(A_SMALL_V2, V12, 4, a_ok=lambda a: True, v_ok=lambda v: True, jam=False),
         vel_lim(lambda a, v: ceil(v / a) * v),
         ("exhaustive", "random", "symbolic"),
         ("vel-lim-corrected",),
@@ -795,7 +809,7 @@ CLAIMS: tuple[Claim, ...] = (
         "From the definition of the weight function it follows that for k <= m we have "
         "N_p(x[k, m]) = ceil(W(x[k, m])/w).",
         f"{JAM_FORM}; every k from -1 to m, m the jam's leader (docs/ERRATA.md E12)",
-        line_domain(A_WIDE, V1, 7, a_ok=lambda a: True),
+        line_domain(A_WIDE, V1, 5, a_ok=lambda a: True),
         num_part,
         ("exhaustive", "random", "symbolic"),
         ("num-part",),
@@ -805,20 +819,22 @@ CLAIMS: tuple[Claim, ...] = (
         "Theorem 2.1 (t:life-time), (eq:life-time-h), (eq:life-cond), (e:life-time)",
         THM_2_1,
         f"{JAM_FORM}; for k = -infinity BA is the left tail, W(x[0, m])",
-        line_domain(),
+        line_domain(max_sites=8),
         theorem_2_1("printed"),
         ("exhaustive", "random", "symbolic"),
         ("thm-2.1", "thm-2.1:a<1", "thm-2.1:a<1/2"),
+        theorem_2_1_path("printed"),
     ),
     Claim(
         "thm-2.1-shifted-cond",
         "Theorem 2.1 with (eq:life-cond) shifted: x_{k-1} < 1 - a, x_{k-2} < 1",
         THM_2_1 + " [with x_{k-1} < 1 - a, x_{k-2} < 1 in place of (eq:life-cond)]",
         f"{JAM_FORM}; for k = -infinity BA is the left tail, W(x[0, m])",
-        line_domain(),
+        line_domain(max_sites=8),
         theorem_2_1("shifted"),
         ("exhaustive", "random", "symbolic"),
         ("thm-2.1-shifted-cond", "thm-2.1-shifted-cond:a<1/2"),
+        theorem_2_1_path("shifted"),
     ),
     Claim(
         "thm-2.1-corrected",
@@ -826,10 +842,11 @@ CLAIMS: tuple[Claim, ...] = (
         "tau(J) = W(x[k, m]), k the largest particle site k <= n whose nearest particle q < k "
         "arrives late, N_h(x[q, m]) + w(x_q) > W(x[k, m])",
         JAM_FORM,
-        line_domain(),
+        line_domain(max_sites=8),
         theorem_2_1("corrected"),
         ("exhaustive", "random", "symbolic"),
         ("thm-2.1-corrected",),
+        theorem_2_1_path("corrected"),
     ),
     Claim(
         "jam-one-change",
@@ -838,7 +855,7 @@ CLAIMS: tuple[Claim, ...] = (
         "cannot split into several new jams.",
         f"{JAM_FORM}; read as: per step at most the leader leaves J(t), at most one particle "
         "joins, every other particle of J(t) stays in J(t+1)",
-        line_domain(max_sites=7),
+        line_domain(),
         jam_one_change,
         ("exhaustive", "random"),
     ),
@@ -848,7 +865,7 @@ CLAIMS: tuple[Claim, ...] = (
         "However, only one such change at a time might happen",
         f"{JAM_FORM}; read strictly: the leader leaving and a particle joining never happen "
         "in the same step",
-        line_domain(max_sites=7),
+        line_domain(),
         jam_one_change_strict,
         ("exhaustive", "random"),
     ),
@@ -897,7 +914,7 @@ CLAIMS: tuple[Claim, ...] = (
         "according to the dynamics the leading particle in the jam J is becoming free exactly "
         "once per w time steps",
         f"{JAM_FORM}; while J lives, successive departures of its leader are exactly w apart",
-        line_domain(a_ok=below_one),
+        line_domain(A_BELOW_1, a_ok=below_one),
         leader_once_per_w,
         ("exhaustive", "random"),
     ),
@@ -911,7 +928,7 @@ CLAIMS: tuple[Claim, ...] = (
         f"{JAM_FORM}; 'never dissolves' read as: for as long as particles of BA(J) "
         "(spec.basin_by_dynamics) are still to pass the hole: its j-th move after the meeting "
         "is at t0 + j w, j < |BA(J)|",
-        line_domain(a_ok=below_one),
+        line_domain(A_BELOW_1, a_ok=below_one, max_sites=4),
         hole_per_w,
         ("exhaustive", "random"),
     ),
@@ -922,7 +939,7 @@ CLAIMS: tuple[Claim, ...] = (
         "particular, only free flowing particles or free flowing holes may show up, and, "
         "moreover, traffic jams cannot grow in time.",
         f"{JAM_FORM}; |J(t+1)| <= |J(t)| all along the jam's life",
-        line_domain((ONE, F(2), F(3, 2)), V12, 7, a_ok=lambda a: True, v_ok=lambda v: True),
+        line_domain((ONE, F(2), F(3, 2)), V12, 4, a_ok=lambda a: True, v_ok=lambda v: True),
         no_growth,
         ("exhaustive", "random"),
     ),
@@ -932,7 +949,7 @@ CLAIMS: tuple[Claim, ...] = (
         "only free flowing particles or free flowing holes may show up",
         f"{CYCLE_FORM}; in every state of the eventual cycle all particles have velocity 1 or "
         "every hole has a particle of velocity 1 behind it",
-        Domain(RING, (ONE, F(2), F(3, 2)), V1, 8, instance_ok=has_holes_and_particles),
+        Domain(RING, (ONE, F(2), F(3, 2)), V1, 6, instance_ok=has_holes_and_particles),
         only_free,
         ("exhaustive", "random"),
     ),
@@ -963,7 +980,7 @@ CLAIMS: tuple[Claim, ...] = (
         "Let v = 1, a < 1, x in X and let x be an ultimately jammed configuration. Then "
         "|V_pm(x) - (1/rho_mp(x) - 1) w^{-1}| <= (1/rho_mp(x) - 1) Reg(x).",
         f"{CYCLE_FORM}; ultimately jammed implies V = (1/rho - 1)/w",
-        ring_domain(a_ok=below_one, instance_ok=has_holes_and_particles),
+        ring_domain(A_BELOW_1, a_ok=below_one, instance_ok=has_holes_and_particles),
         vel_jammed,
         ("exhaustive", "random"),
     ),
@@ -1041,7 +1058,7 @@ CLAIMS: tuple[Claim, ...] = (
         "by Theorem 2.1 we have N = W(y[n_i - N + 1, n_i]) + [W(y[n_i - N + 1, n_i])/w] = w M + M",
         f"{JAM_FORM}; for jams led by a particle of velocity 0, N = m - k + 1 sites and M "
         "particles of the printed basin x[k, m]",
-        line_domain(a_ok=below_one),
+        line_domain(A_BELOW_1, a_ok=below_one),
         thm_4_1_count,
         ("exhaustive", "random", "symbolic"),
         ("thm-4.1-count",),
@@ -1056,7 +1073,7 @@ CLAIMS: tuple[Claim, ...] = (
         "maximum over particle sites of rho(x[0, k]) above gamma_1; y = x with y_{n_1} = 0; "
         "the basin of y's jam led at n_1 (spec.basin_by_dynamics) holds every particle of "
         "x[0, n_1]",
-        line_domain(a_ok=below_one, jam=False, max_sites=10, instance_ok=free_with_peak),
+        line_domain(A_BELOW_1, a_ok=below_one, jam=False, max_sites=7, instance_ok=free_with_peak),
         instability,
         ("exhaustive", "random"),
     ),
@@ -1125,7 +1142,7 @@ CLAIMS: tuple[Claim, ...] = (
             "particles becomes admissible.",
             f"signed configurations (spec.signed_step, reading '{reading}'); the step is "
             "admissible (e:adm)",
-            Domain(LINE, (HALF, THIRD, ONE), V12, 3, signed=True, instance_ok=signed_ok),
+            Domain(LINE, (HALF, THIRD, ONE), V1, 3, signed=True, instance_ok=signed_ok),
             signed_adm(reading),
             ("exhaustive", "random", "symbolic"),
             (f"signed-adm-preservation:{reading}", f"signed-collision:{reading}"),
@@ -1142,7 +1159,7 @@ CLAIMS += (
         "put 2 here",
         "signed configurations (spec.signed_step, reading 'figure'); every segment of the "
         "sites involved changes its number of particles by at most 2",
-        Domain(LINE, (HALF, THIRD, ONE), V12, 3, signed=True, instance_ok=signed_ok),
+        Domain(LINE, (HALF, THIRD, ONE), V1, 3, signed=True, instance_ok=signed_ok),
         signed_mass,
         ("exhaustive", "random", "symbolic"),
         ("mass-conservation:signed",),

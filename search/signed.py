@@ -37,3 +37,20 @@ def signed_configs(a: Fraction, v: Fraction, max_particles: int) -> Iterator[Par
                     particles = tuple(zip(sites, speeds, strict=True))
                     if signed_admissible(particles, v):
                         yield particles
+
+
+def max_steps_to_nonnegative(
+    a: Fraction, v: Fraction, max_particles: int, reading: str
+) -> tuple[int, Particles | None]:
+    """The largest number of steps of the signed dynamics (``reading``) before every
+    velocity is >= 0, over every configuration of ``signed_configs``, with a configuration
+    that needs them (Section 1: "after a finite time (of order v/a)")."""
+    from .claims import Instance
+    from .registry import signed_nonnegative_after
+
+    best, witness = 0, None
+    for particles in signed_configs(a, v, max_particles):
+        steps = signed_nonnegative_after(Instance((), a, v, "line", None, particles), reading)
+        if steps > best:
+            best, witness = steps, particles
+    return best, witness
