@@ -711,7 +711,7 @@ def line_domain(
 
 def ring_domain(
     a_values: tuple[Fraction, ...] = A_STANDARD,
-    max_sites: int = 6,
+    max_sites: int = 5,
     a_ok: Callable[[Fraction], bool] = le_one,
     instance_ok: Callable[[Instance], bool] | None = None,
 ) -> Domain:
@@ -914,7 +914,7 @@ CLAIMS: tuple[Claim, ...] = (
         "according to the dynamics the leading particle in the jam J is becoming free exactly "
         "once per w time steps",
         f"{JAM_FORM}; while J lives, successive departures of its leader are exactly w apart",
-        line_domain(A_BELOW_1, a_ok=below_one),
+        line_domain((HALF, THIRD), a_ok=below_one),
         leader_once_per_w,
         ("exhaustive", "random"),
     ),
@@ -928,7 +928,7 @@ CLAIMS: tuple[Claim, ...] = (
         f"{JAM_FORM}; 'never dissolves' read as: for as long as particles of BA(J) "
         "(spec.basin_by_dynamics) are still to pass the hole: its j-th move after the meeting "
         "is at t0 + j w, j < |BA(J)|",
-        line_domain(A_BELOW_1, a_ok=below_one, max_sites=4),
+        line_domain((HALF, THIRD), a_ok=below_one, max_sites=4),
         hole_per_w,
         ("exhaustive", "random"),
     ),

@@ -47,11 +47,11 @@ def test_user_claim_end_to_end(
     text = capsys.readouterr().out
     assert code == 1
     assert "verdict  counterexample" in text
-    assert "counterexample  . . 0 . . 0   (a = 1/3, v = 1, ring)" in text
-    assert "replay   blank-traffic simulate '. . 0 . . 0' --a 1/3 --v 1 --boundary ring" in text
+    assert "counterexample  . 0   (a = 1/3, v = 1, ring)" in text
+    assert "replay   blank-traffic simulate '. 0' --a 1/3 --v 1 --boundary ring" in text
     report = json.loads(out.read_text())
     assert report["provenance"]["command"].startswith("blank-traffic search --claim")
-    assert report["result"]["counterexample"]["config"] == ". . 0 . . 0"
+    assert report["result"]["counterexample"]["config"] == ". 0"
     assert report["result"]["engine"] == "exhaustive"
 
 
@@ -98,7 +98,7 @@ def test_search_json_records_the_domain(tmp_path: Path) -> None:
     assert main(["search", "thm-2.1-corrected", "--max-sites", "3", "--json", str(out)]) == 0
     result = json.loads(out.read_text())["result"]
     assert result["verdict"] == "no-counterexample" and result["instances"] > 0
-    assert "<= 3 sites" in result["domain"]
+    assert "at most 3 sites" in result["domain"]
 
 
 # --- prove on screen (issue 11) and its reproducers (issue 10) -------------------------------

@@ -84,9 +84,12 @@ def test_e14_basin_does_not_move_by_one() -> None:
 
 
 def test_e15_join_and_leave_in_one_step() -> None:
-    """'1 . 0', a = 1/2, jam x[2, 2]: at the first step the leader reaches velocity 1 ... and
-    leaves at the second while the particle behind joins."""
-    witness = inst("1 . 0", "1/2", jam=(2, 2))
+    """'a . 0', a = 1/3, jam x[2, 2]: from t = 2 to t = 3 the leader reaches velocity 1 and
+    leaves while the particle from site 0 stops at site 1 and joins."""
+    witness = inst("a . 0", "1/3", jam=(2, 2))
+    history = list(spec.jam_history(witness.config, 2, 2, "1/3", 1, 10))
+    assert [j for _, j in history[:4]] == [(2, 2), (2, 2), (2, 2), (1, 1)]
+    assert spec.render(history[3][0], "1/3") == ".01"
     assert not BY_ID["jam-one-change:strict"].holds(witness)
     assert BY_ID["jam-one-change"].holds(witness)
 
