@@ -205,13 +205,18 @@ def random_instances(
     from blank_traffic.strategies import admissible_configs
 
     dom = claim.domain
+    listed_by: dict[tuple[Fraction, Fraction], list[Instance]] = {}
+    if dom.construction is not None or dom.signed:
+        listed_by = {
+            (a, v): listed_instances(claim, max_sites, (a,), (v,)) for a in avals for v in vvals
+        }
 
     @st.composite
     def build(draw: st.DrawFn) -> Instance:
         a = draw(st.sampled_from(avals))
         v = draw(st.sampled_from(vvals))
         if dom.construction is not None or dom.signed:
-            listed = listed_instances(claim, max_sites, (a,), (v,))
+            listed = listed_by[(a, v)]
             assume(bool(listed))
             return draw(st.sampled_from(listed))
         boundary = draw(st.sampled_from(dom.boundaries))

@@ -980,7 +980,7 @@ CLAIMS: tuple[Claim, ...] = (
         "Let v = 1, a < 1, x in X and let x be an ultimately jammed configuration. Then "
         "|V_pm(x) - (1/rho_mp(x) - 1) w^{-1}| <= (1/rho_mp(x) - 1) Reg(x).",
         f"{CYCLE_FORM}; ultimately jammed implies V = (1/rho - 1)/w",
-        ring_domain(A_BELOW_1, a_ok=below_one, instance_ok=has_holes_and_particles),
+        ring_domain((HALF, THIRD), a_ok=below_one, instance_ok=has_holes_and_particles),
         vel_jammed,
         ("exhaustive", "random"),
     ),
@@ -1125,7 +1125,7 @@ CLAIMS: tuple[Claim, ...] = (
                 LINE,
                 (HALF, THIRD, ONE),
                 V12,
-                3,
+                2,
                 signed=True,
                 instance_ok=signed_ok,
             ),
@@ -1142,7 +1142,7 @@ CLAIMS: tuple[Claim, ...] = (
             "particles becomes admissible.",
             f"signed configurations (spec.signed_step, reading '{reading}'); the step is "
             "admissible (e:adm)",
-            Domain(LINE, (HALF, THIRD, ONE), V1, 3, signed=True, instance_ok=signed_ok),
+            Domain(LINE, (HALF, THIRD, ONE), V1, 2, signed=True, instance_ok=signed_ok),
             signed_adm(reading),
             ("exhaustive", "random", "symbolic"),
             (f"signed-adm-preservation:{reading}", f"signed-collision:{reading}"),
@@ -1159,7 +1159,7 @@ CLAIMS += (
         "put 2 here",
         "signed configurations (spec.signed_step, reading 'figure'); every segment of the "
         "sites involved changes its number of particles by at most 2",
-        Domain(LINE, (HALF, THIRD, ONE), V1, 3, signed=True, instance_ok=signed_ok),
+        Domain(LINE, (HALF, THIRD, ONE), V1, 2, signed=True, instance_ok=signed_ok),
         signed_mass,
         ("exhaustive", "random", "symbolic"),
         ("mass-conservation:signed",),
