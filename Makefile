@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: install test verify lint proofs bench clean search-quick search-full
+.PHONY: install test verify lint proofs bench clean dist wheel-check search-quick search-full
 
 install: $(STAMP)
 
@@ -34,7 +34,16 @@ search-quick: install
 search-full: install
 	$(BIN)/blank-traffic search --all --tier full --json search-full.json
 
-verify: install lint test proofs search-quick
+# The sdist and the wheel, in dist/.
+dist: install
+	rm -rf dist
+	$(BIN)/python -m build --outdir dist .
+
+# The wheel installed into fresh virtual environments outside the repository (.ci/wheel-check.sh).
+wheel-check: dist
+	PYTHON=$(PYTHON) .ci/wheel-check.sh
+
+verify: install lint test proofs search-quick wheel-check
 
 bench: install
 	$(BIN)/python bench/run.py
