@@ -1,5 +1,7 @@
-"""blank-traffic prove: run the formal checks (z3, sympy) of the paper's claims, the symbolic
-engine of blank-traffic search, and compare what they find with proofs/manifest.json.
+"""Run the formal checks (z3, sympy) of the paper's claims and compare with the manifest.
+
+The checks are the symbolic engine of blank-traffic search; their expected verdicts and
+bounds are recorded in proofs/manifest.json.
 
 Examples:
   blank-traffic prove --list

@@ -1,4 +1,4 @@
-"""blank-traffic search: hunt a counterexample to a claim of the paper, or to your own.
+"""Hunt a counterexample to a claim of the paper, or to your own conjecture.
 
 Examples:
   blank-traffic search --list

@@ -35,15 +35,21 @@ def entry_lines(entry: dict[str, Any]) -> list[str]:
     engine = entry["engine"] + (f" `{entry['check']}`" if entry.get("check") else "")
     count = entry["bounds"].get("instances")
     queries = entry["bounds"].get("solver_queries")
-    size = f"{count} instances" if count is not None else (
-        f"{queries} solver queries" if queries is not None else "symbolic"
+    size = (
+        f"{count} instances"
+        if count is not None
+        else (f"{queries} solver queries" if queries is not None else "symbolic")
     )
     verdict = entry["verdict"]
-    out = [f"- **{engine}**: {verdict} ({size}); domain: {entry['domain']}; bound: {entry['bound']}"]
+    out = [
+        f"- **{engine}**: {verdict} ({size}); domain: {entry['domain']}; bound: {entry['bound']}"
+    ]
     extra = entry["bounds"].get("max_steps_to_nonnegative")
     if extra:
         shown = ", ".join(f"{k}: {n}" for k, n in extra.items())
-        out.append(f"  - largest number of steps before every velocity is >= 0 (a v: steps): {shown}")
+        out.append(
+            f"  - largest number of steps before every velocity is >= 0 (a v: steps): {shown}"
+        )
     cx = entry["counterexample"]
     if cx is not None:
         where = f"a = {cx['a']}, v = {cx['v']}, {cx['boundary']}"
@@ -85,11 +91,17 @@ def render_claims(manifest: dict[str, Any]) -> str:
     by_claim: dict[str, list[dict[str, Any]]] = {}
     for entry in manifest["entries"]:
         by_claim.setdefault(entry["claim"], []).append(entry)
-    lines = [HEADER, "## Summary", "", "| claim | label | engines | verdicts |", "| --- | --- | --- | --- |"]
+    lines = [
+        HEADER,
+        "## Summary",
+        "",
+        "| claim | label | engines | verdicts |",
+        "| --- | --- | --- | --- |",
+    ]
     for c in CLAIMS:
-        verdicts = ", ".join(
-            f"{e['engine']}: {e['verdict']}" for e in by_claim.get(c.id, [])
-        ) or "not run"
+        verdicts = (
+            ", ".join(f"{e['engine']}: {e['verdict']}" for e in by_claim.get(c.id, [])) or "not run"
+        )
         lines.append(f"| `{c.id}` | {c.label} | {', '.join(c.engines)} | {verdicts} |")
     lines.append("")
     for c in CLAIMS:

@@ -328,7 +328,7 @@ def as_instance(cx: dict[str, Any]) -> Instance:
     if isinstance(cx["config"], list):
         particles = tuple((int(i), Fraction(z)) for i, z in cx["config"])
         return Instance((), a, v, cx["boundary"], None, particles)
-    return Instance(parse(cx["config"], a), a, v, cx["boundary"], jam)  # type: ignore[arg-type]
+    return Instance(parse(cx["config"], a), a, v, cx["boundary"], jam)
 
 
 def search_symbolic(claim: Claim, budget: Budget) -> tuple[Result, list[dict[str, Any]]]:

@@ -61,6 +61,14 @@ def search_entry(
     if examples is not None:
         bounds["examples"] = examples
         bounds["seed"] = _seed()
+    elif claim.id == "signed-nonnegative:figure":
+        from .signed import max_steps_to_nonnegative
+
+        bounds["max_steps_to_nonnegative"] = {
+            f"{a} {v}": max_steps_to_nonnegative(a, v, sites, "figure")[0]
+            for a in avals
+            for v in vvals
+        }
     return {
         "claim": claim.id,
         "label": claim.label,
@@ -230,11 +238,8 @@ def run_tier(tier: str, check: bool, json_path: str | None, scheduler: str | Non
     for e in entries:
         cx = e["counterexample"]
         shown = "" if cx is None else f"  {cx['config']} (a = {cx['a']}, v = {cx['v']})"
-        print(
-            f"{e['claim']:30} {e['engine']:10} {e['verdict']:18} {e['bounds']['instances']:8}{shown}"[
-                :100
-            ]
-        )
+        line = f"{e['claim']:30} {e['engine']:10} {e['verdict']:18} {e['bounds']['instances']:8}"
+        print((line + shown)[:100])
     print(f"total {time.monotonic() - start:.1f} s")
     if json_path:
         write_json(json_path, {"provenance": provenance(), "entries": entries})

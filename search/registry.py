@@ -28,6 +28,7 @@ from blank_traffic.spec import (
     HOLE,
     Config,
     ModelError,
+    basin_by_theorem,
     density,
     fundamental_diagram,
     gamma1,
@@ -37,7 +38,6 @@ from blank_traffic.spec import (
     jams,
     lifetime,
     lifetime_by_theorem,
-    n_holes,
     n_particles,
     sigma,
     signed_admissible,
@@ -89,25 +89,17 @@ def is_one(v: Fraction) -> bool:
 
 
 def basin(x: Config, n: int, m: int, a: Fraction, cond: str) -> int | None:
-    """The first site k of BA(x[n, m]) by Theorem 2.1: ``cond`` "printed" ((eq:life-time-h),
-    (eq:life-cond) as printed, spec.basin_by_theorem), "shifted" ((eq:life-cond) read as
-    x_{k-1} < 1 - a, x_{k-2} < 1) or "corrected" (docs/ERRATA.md, E7); None for k = -infinity."""
-    if cond == "printed":
-        from blank_traffic.spec import basin_by_theorem
-
-        return basin_by_theorem(x, n, m, a)
-    from blank_traffic.proofs.lifetimes import basin_corrected, basin_shifted
-
-    if cond == "shifted":
-        return basin_shifted(x, n, m, a)
-    return basin_corrected(x, n, m, a)
+    """The first site k of BA(x[n, m]) by Theorem 2.1 under the reading ``cond``: "printed"
+    ((eq:life-time-h), (eq:life-cond) as printed), "shifted" ((eq:life-cond) read as
+    x_{k-1} < 1 - a, x_{k-2} < 1) or "corrected" (docs/ERRATA.md, E7); None for
+    k = -infinity (spec.basin_by_theorem)."""
+    return basin_by_theorem(x, n, m, a, cond)
 
 
 def basin_weight(x: Config, n: int, m: int, a: Fraction, cond: str) -> int:
     """W(BA(J)) by the reading ``cond``; for k = -infinity the whole left tail, whose weight
-    on the line is W(x[0, m]) (the footnote to Theorem 2.1)."""
-    k = basin(x, n, m, a, cond)
-    return weight(x, min(n, 0) if k is None else k, m, a)
+    on the line is W(x[0, m]) (the footnote to Theorem 2.1, spec.lifetime_by_theorem)."""
+    return lifetime_by_theorem(x, n, m, a, cond)
 
 
 def jam_of(inst: Instance) -> tuple[int, int]:
@@ -336,12 +328,12 @@ def hole_per_w(inst: Instance) -> bool:
     states = orbit(x, a, inst.v, horizon, "line")
     right = len(states[-1]) + 1
     holes = [hole_sites(s, right) for s in states]
-    pos = {r: [] for r in range(len(holes[0]))}  # hole rank -> its site at each t
+    pos: dict[int, list[int]] = {r: [] for r in range(len(holes[0]))}  # hole rank -> its site at each t
     for hs in holes:
         for r in pos:
             pos[r].append(hs[r] if r < len(hs) else right + r)
     leader_site = [next(s for s, q in ranks(st).items() if q == leader) for st in states]
-    for r, track in pos.items():
+    for track in pos.values():
         if track[0] <= m:
             continue
         meet = next(
@@ -688,6 +680,11 @@ V1 = (ONE,)
 V12 = (ONE, F(2))
 
 
+def every(_: Instance) -> bool:
+    """No further hypothesis on the instance."""
+    return True
+
+
 def line_domain(
     a_values: tuple[Fraction, ...] = A_STANDARD,
     v_values: tuple[Fraction, ...] = V1,
@@ -705,7 +702,7 @@ def line_domain(
         a_ok=a_ok,
         v_ok=v_ok,
         jam_claim=jam,
-        **({} if instance_ok is None else {"instance_ok": instance_ok}),
+        instance_ok=every if instance_ok is None else instance_ok,
     )
 
 
@@ -722,7 +719,7 @@ def ring_domain(
         max_sites=max_sites,
         a_ok=a_ok,
         v_ok=is_one,
-        **({} if instance_ok is None else {"instance_ok": instance_ok}),
+        instance_ok=every if instance_ok is None else instance_ok,
     )
 
 

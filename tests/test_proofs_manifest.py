@@ -12,7 +12,7 @@ from blank_traffic.proofs.verdicts import VERDICTS
 
 from blank_traffic.cli import main
 
-FIELDS = {"id", "label", "verdict", "bound", "seconds", "counterexample"}
+FIELDS = {"id", "label", "verdict", "bound", "seconds", "queries", "counterexample"}
 
 
 def test_manifest_lists_every_check_with_its_bound() -> None:
@@ -52,8 +52,8 @@ def test_prove_writes_the_report(tmp_path: Path, capsys: pytest.CaptureFixture[s
     code = main(["prove", "fd-branches", "thm-4.1-count", "--check-manifest", "--json", str(out)])
     assert code == 0
     table = capsys.readouterr().out.splitlines()
-    assert table[0].split()[:5] == ["id", "label", "verdict", "bound", "seconds"]
-    report = json.loads(out.read_text())
+    assert table[0].split()[:5] == ["id", "verdict", "label", "bound", "seconds"]
+    report = json.loads(out.read_text())["checks"]
     assert [r["id"] for r in report] == ["fd-branches", "thm-4.1-count"]
     assert all(set(r) == FIELDS for r in report)
     cx = report[1]["counterexample"]

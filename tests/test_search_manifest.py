@@ -54,7 +54,10 @@ def test_a_changed_result_is_a_mismatch() -> None:
     changed = copy.deepcopy(entry)
     changed["bounds"]["instances"] += 1
     assert any("bounds" in p for p in manifest.mismatches([changed], data, complete=False))
-    flipped = dict(entry, verdict="counterexample" if entry["verdict"] != "counterexample" else "no-counterexample")
+    flipped = dict(
+        entry,
+        verdict="counterexample" if entry["verdict"] != "counterexample" else "no-counterexample",
+    )
     assert any("verdict" in p for p in manifest.mismatches([flipped], data, complete=False))
 
 

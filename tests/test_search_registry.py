@@ -194,7 +194,9 @@ def test_symbolic_engine_runs_the_proofs_checks() -> None:
 
 
 def test_an_engine_never_reports_an_unconfirmed_counterexample() -> None:
-    claim = Claim("t", "", "", "", Domain(("line",), (F(1),), (F(1),), 2), lambda i: True, ("random",))
+    claim = Claim(
+        "t", "", "", "", Domain(("line",), (F(1),), (F(1),), 2), lambda i: True, ("random",)
+    )
     with pytest.raises(AssertionError):
         engines.replayed(claim, inst("0", 1))
 
