@@ -429,3 +429,43 @@ def path_order_kept(batch):
     if batch.boundary != "ring" or batch.jams is not None:
         raise ModelError("the particle-order fast path needs rings, one instance each")
     return ring_order_kept(batch.windows, batch.q)[batch.rows].astype(np.int8)
+
+
+@njit(cache=True, parallel=True)
+def lifetime_work(x, rows, ms, p, q):
+    """The particle updates ``lifetime`` performs on these instances (for the bench: the
+    engine's work in the unit its inner loop costs), and the steps it runs."""
+    total = rows.shape[0]
+    updates = np.zeros(total, np.int64)
+    steps = np.zeros(total, np.int64)
+    length = x.shape[1]
+    for j in prange(total):
+        pos = np.empty(length, np.int64)
+        vel = np.empty(length, np.int64)
+        row = x[rows[j]]
+        m = ms[j]
+        count = 0
+        for i in range(m + 1):
+            if row[i] >= 0:
+                pos[count] = i
+                vel[count] = row[i]
+                count += 1
+        lead = count - 1
+        limit = ceil_div(q, p) * (m + 1)
+        site = m
+        for _ in range(limit + 1):
+            steps[j] += 1
+            updates[j] += lead + 1
+            cur = pos[0] + vel[0] // q
+            for i in range(lead):
+                nxt = pos[i + 1] + vel[i + 1] // q
+                vel[i] = min(vel[i] + p, (nxt - cur - 1) * q, q)
+                pos[i] = cur
+                cur = nxt
+            vel[lead] = min(vel[lead] + p, q)
+            if not vel[lead] < q:
+                site -= 1
+                lead -= 1
+                if not (lead >= 0 and pos[lead] == site and vel[lead] < q):
+                    break
+    return updates.sum(), steps.sum()
