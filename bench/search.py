@@ -23,7 +23,6 @@ from fractions import Fraction
 
 import blank_traffic.spec as spec
 import numpy as np
-from blank_traffic.proofs.lifetimes import basin_corrected
 from blank_traffic.search import enumerate as en
 from blank_traffic.search import exhaustive as ex
 from blank_traffic.search import kernels
@@ -40,18 +39,32 @@ def printed(inst: Instance) -> bool:
 def corrected(inst: Instance) -> bool:
     assert inst.jam is not None
     n, m = inst.jam
-    k = basin_corrected(inst.config, n, m, inst.a)
-    return spec.lifetime(inst.config, n, m, inst.a, inst.v) == spec.weight(inst.config, k, m, inst.a)
+    k = spec.basin_by_theorem(inst.config, n, m, inst.a, "corrected")
+    return spec.lifetime(inst.config, n, m, inst.a, inst.v) == spec.weight(
+        inst.config, k, m, inst.a
+    )
 
 
 DOMAIN = Domain(("line",), (Fraction(1, 2),), (Fraction(1),), 8, jam_claim=True)
 CLAIMS = {
     "printed": Claim(
-        "thm-2.1", "t:life-time", "", "", DOMAIN, printed, ("exhaustive",),
+        "thm-2.1",
+        "t:life-time",
+        "",
+        "",
+        DOMAIN,
+        printed,
+        ("exhaustive",),
         batch=ex.theorem_2_1_path("printed"),
     ),
     "corrected": Claim(
-        "thm-2.1-corrected", "t:life-time", "", "", DOMAIN, corrected, ("exhaustive",),
+        "thm-2.1-corrected",
+        "t:life-time",
+        "",
+        "",
+        DOMAIN,
+        corrected,
+        ("exhaustive",),
         batch=ex.theorem_2_1_path("corrected"),
     ),
 }

@@ -432,6 +432,7 @@ def finish(
     return Result(claim.id, ENGINE, "no-counterexample", text, state.instances, seconds, None)
 
 
-#: Fast paths of ring claims (``search.kernels``): admissibility kept by T, order kept by sigma.
+#: Fast paths (``search.kernels``) of adm-preservation (T x admissible) and order-and-collision
+#: (sigma keeps every particle, in order), rings and line windows.
 ADM_PRESERVATION = FastPath("adm_preservation")
 ORDER_KEPT = FastPath("order_kept")

@@ -411,24 +411,72 @@ def ring_order_kept(x, q):
     return out
 
 
+@njit(cache=True, parallel=True)
+def line_admissible_after_step(x, p, q, vq):
+    """1 where T x[b] (``line_step``) is admissible on the line (e:adm-pos), else 0."""
+    rows, length = x.shape
+    out = np.zeros(rows, np.uint8)
+    for b in prange(rows):
+        pos = np.empty(length, np.int64)
+        vel = np.empty(length, np.int64)
+        count = 0
+        for i in range(length):
+            if x[b, i] >= 0:
+                pos[count] = i
+                vel[count] = x[b, i]
+                count += 1
+        line_step(pos, vel, count, p, q, vq)
+        ok = 1
+        for c in range(count):
+            if vel[c] < 0 or vel[c] > vq:
+                ok = 0
+            if c + 1 < count and not pos[c] + vel[c] // q < pos[c + 1]:
+                ok = 0
+        out[b] = ok
+    return out
+
+
+@njit(cache=True, parallel=True)
+def line_order_kept(x, q):
+    """1 where sigma moves the particles of the line window x[b] to distinct sites in the
+    same order (i + [x_i] < i_+ + [x_{i_+}] for neighbours), else 0."""
+    rows, length = x.shape
+    out = np.ones(rows, np.uint8)
+    for b in prange(rows):
+        prev = -1
+        for s in range(length):
+            if x[b, s] >= 0:
+                if prev >= 0 and not prev + x[b, prev] // q < s + x[b, s] // q:
+                    out[b] = 0
+                prev = s
+    return out
+
+
 def path_adm_preservation(batch):
-    """(e:adm-pos) is kept by T on rings: T x (``impl.batch_run``) is admissible."""
-    from blank_traffic.impl import batch_run
+    """(e:adm-pos) is kept by T: T x is admissible (rings: ``impl.batch_run``; line
+    windows: ``line_step``)."""
     from blank_traffic.spec import ModelError
 
-    if batch.boundary != "ring" or batch.jams is not None:
-        raise ModelError("the admissibility fast path needs rings, one instance each")
+    if batch.jams is not None:
+        raise ModelError("the admissibility fast path takes one instance per configuration")
+    if batch.boundary == "line":
+        return line_admissible_after_step(batch.windows, batch.p, batch.q, batch.vq)[
+            batch.rows
+        ].astype(np.int8)
+    from blank_traffic.impl import batch_run
+
     after = batch_run(batch.windows, batch.p, batch.q, batch.vq, 1, check=False)
     return ring_admissible(after, batch.q, batch.vq)[batch.rows].astype(np.int8)
 
 
 def path_order_kept(batch):
-    """sigma (e:maps) keeps the cyclic order of the particles on rings (no overtaking)."""
+    """sigma (e:maps) moves every particle without collision, keeping their order."""
     from blank_traffic.spec import ModelError
 
-    if batch.boundary != "ring" or batch.jams is not None:
-        raise ModelError("the particle-order fast path needs rings, one instance each")
-    return ring_order_kept(batch.windows, batch.q)[batch.rows].astype(np.int8)
+    if batch.jams is not None:
+        raise ModelError("the particle-order fast path takes one instance per configuration")
+    kept = line_order_kept if batch.boundary == "line" else ring_order_kept
+    return kept(batch.windows, batch.q)[batch.rows].astype(np.int8)
 
 
 @njit(cache=True, parallel=True)

@@ -11,7 +11,6 @@ from fractions import Fraction as F
 
 import numpy as np
 import pytest
-from blank_traffic.proofs.lifetimes import basin_corrected
 from blank_traffic.search import enumerate as en
 from blank_traffic.search import exhaustive as ex
 from blank_traffic.search import kernels
@@ -129,7 +128,7 @@ def printed(inst: Instance) -> bool:
 def corrected(inst: Instance) -> bool:
     assert inst.jam is not None
     n, m = inst.jam
-    k = basin_corrected(inst.config, n, m, inst.a)
+    k = spec.basin_by_theorem(inst.config, n, m, inst.a, "corrected")
     life = spec.lifetime(inst.config, n, m, inst.a, inst.v)
     return life == spec.weight(inst.config, k, m, inst.a)
 

@@ -7,7 +7,6 @@ from __future__ import annotations
 from fractions import Fraction as F
 
 import pytest
-from blank_traffic.proofs.lifetimes import basin_corrected
 from blank_traffic.search import exhaustive as ex
 from blank_traffic.search.claims import Claim, Domain, Instance
 
@@ -26,7 +25,7 @@ def printed(inst: Instance) -> bool:
 def corrected(inst: Instance) -> bool:
     assert inst.jam is not None
     n, m = inst.jam
-    k = basin_corrected(inst.config, n, m, inst.a)
+    k = spec.basin_by_theorem(inst.config, n, m, inst.a, "corrected")
     return spec.lifetime(inst.config, n, m, inst.a, inst.v) == spec.weight(
         inst.config, k, m, inst.a
     )
