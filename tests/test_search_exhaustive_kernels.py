@@ -14,11 +14,12 @@ from fractions import Fraction as F
 
 import numpy as np
 import pytest
-from blank_traffic import spec
 from blank_traffic.search import enumerate as en
 from blank_traffic.search import exhaustive as ex
 from blank_traffic.search import kernels
 from blank_traffic.search.claims import Instance
+
+from blank_traffic import spec
 
 FULL = os.environ.get("BLANK_TRAFFIC_FULL") == "1"
 #: (a, v, sites): every line window up to ``sites`` sites, every jam.
