@@ -166,6 +166,7 @@ def main() -> None:
     bench_batch(2 if args.quick else 10)
     if not args.quick:
         bench_cycle()
+    print("\n".join(__import__("exhaustive").main()))  # the exhaustive search engine
 
 
 if __name__ == "__main__":

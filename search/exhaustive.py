@@ -33,13 +33,18 @@ from blank_traffic.spec import ModelError, jams, positive
 from blank_traffic.sweep import check_scheduler, sweep
 
 from . import enumerate as en
-from .claims import Claim, Instance, Result
+from .claims import Claim, Domain, Instance, Result
 
 ENGINE = "exhaustive"
+#: ``Domain.instance_ok`` when a claim sets none.
+DEFAULT_INSTANCE_OK = Domain((), (), (), 1).instance_ok
 #: Strings of a layer evaluated per call of a fast path (memory: CHUNK x sites x 8 bytes).
 CHUNK = 1 << 17
 #: Strings per spec-path chunk (between budget checks).
 SPEC_CHUNK = 1 << 10
+#: Use a fast path's fused kernel (enumeration, jams and claim in one pass) when it has one;
+#: the claim's ``instance_ok`` must then be the default (the fused kernels decide no other).
+FUSED = True
 #: A layer of more strings than this is split into shards by prefix for a scheduler.
 SHARD = 1 << 16
 
@@ -173,6 +178,12 @@ def fast_chunk(shard: Shard) -> Tally:
     from . import kernels
 
     lay = en.layer(shard.boundary, shard.sites, shard.grid)
+    path = shard.claim.batch
+    fused = getattr(kernels, f"fused_{path.name}", None) if isinstance(path, FastPath) else None
+    if fused is not None and shard.boundary == "line" and shard.claim.domain.jam_claim and FUSED:
+        count, fails, least = fused(lay, shard.start, shard.stop, *path.args)
+        found = None if least is None else Found(least[0], least[1], least[2])
+        return Tally(count, fails, found)
     windows = en.fill(lay, shard.start, shard.stop)
     ranks = np.arange(shard.start, shard.stop, dtype=np.int64)
     if shard.boundary == "ring":
@@ -313,7 +324,9 @@ def order_key(claim: Claim, inst: Instance, particles: int) -> tuple[Any, ...]:
 
 
 def uses_fast_path(claim: Claim) -> bool:
-    if claim.batch is None:
+    """Whether the claim runs on its fast path: it has one, and no further hypothesis on
+    instances (``Domain.instance_ok``) that the fast path would have to decide too."""
+    if claim.batch is None or claim.domain.instance_ok is not DEFAULT_INSTANCE_OK:
         return False
     from blank_traffic.extras import require
 

@@ -317,6 +317,74 @@ def theorem_2_1(x, rows, ns, ms, p, q, vq, cond, life, found, first, basin_weigh
             basin_weight[j] = wt
 
 
+@njit(cache=True, parallel=True)
+def theorem_2_1_fused(start, stop, allowed, table, offsets, p, q, vq, cond, out):
+    """``theorem_2_1`` fused with the enumeration: for the line strings of ranks
+    start..stop-1 (``unrank_into``), every jam (``row_jams``), the claim tau(J) = W(BA(J))
+    as ``path_theorem_2_1`` decides it.  ``out`` (blocks, 6): per block of 1024 ranks the
+    instances, the failures and the least failure (particles, rank, n, m; rank -1 if none),
+    least by fewer particles, then smaller rank, then smaller n."""
+    length = allowed.shape[1]
+    total = stop - start
+    blocks = (total + 1023) // 1024
+    for blk in prange(blocks):
+        row = np.empty(length, np.int64)
+        pos = np.empty(length, np.int64)
+        vel = np.empty(length, np.int64)
+        ns = np.empty(length, np.int64)
+        ms = np.empty(length, np.int64)
+        count = 0
+        fails = 0
+        best_p, best_r, best_n, best_m = 0, -1, 0, 0
+        for rank in range(start + blk * 1024, min(stop, start + blk * 1024 + 1024)):
+            unrank_into(row, rank, allowed, table, offsets, q)
+            k = row_jams(row, False, q, ns, ms, True)
+            particles = 0
+            for i in range(length):
+                if row[i] >= 0:
+                    particles += 1
+            for j in range(k):
+                n, m = ns[j], ms[j]
+                life = lifetime(row, m, p, q, vq, pos, vel)
+                if cond == 2:
+                    f, _, wt = basin_corrected(row, n, m, p, q)
+                else:
+                    f, _, wt = basin_printed(row, n, m, p, q, cond == 1)
+                count += 1
+                ok = life != NONE and life == wt and (f == 1 or cond != 2)
+                if not ok:
+                    fails += 1
+                    if best_r < 0 or particles < best_p:
+                        best_p, best_r, best_n, best_m = particles, rank, n, m
+        out[blk, 0] = count
+        out[blk, 1] = fails
+        out[blk, 2] = best_p
+        out[blk, 3] = best_r
+        out[blk, 4] = best_n
+        out[blk, 5] = best_m
+
+
+def fused_theorem_2_1(lay, start, stop, cond):
+    """(instances, failures, least failure (particles, rank, (n, m)) or None) of
+    ``path_theorem_2_1`` on the line layer ``lay``, ranks start..stop-1, without
+    materialising the windows or jams (blocks merged in rank order, so the same least)."""
+    from .enumerate import segment_arrays
+
+    allowed, _, table, offsets = segment_arrays(lay)
+    blocks = (stop - start + 1023) // 1024
+    out = np.zeros((blocks, 6), np.int64)
+    if blocks:
+        grid = lay.grid
+        theorem_2_1_fused(
+            start, stop, allowed, table, offsets, grid.p, grid.q, grid.vq, CONDS[cond], out
+        )
+    least = None
+    for particles, rank, n, m in out[:, 2:].tolist():
+        if rank >= 0 and (least is None or particles < least[0]):
+            least = (particles, rank, (n, m))
+    return int(out[:, 0].sum()), int(out[:, 1].sum()), least
+
+
 # --- rings -----------------------------------------------------------------------------------
 
 

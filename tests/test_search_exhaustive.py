@@ -348,3 +348,24 @@ def test_a_ring_claim_that_fails_gives_the_spec_minimal_counterexample():
     result = ex.search(claim, 4, ["1/2"], ["2"])
     assert result.counterexample == expected and result.instances == count
     assert result.verdict == "counterexample" and max(expected.config) == 2
+
+
+@pytest.mark.parametrize("claim", [PRINTED, CORRECTED], ids=["printed", "corrected"])
+def test_fused_kernel_is_the_batch_path(claim, monkeypatch):
+    """The fused Theorem 2.1 kernel (enumeration, jams and claim in one pass) gives the
+    batch path's instances, failures per layer and least counterexample."""
+    runs = []
+    for fused in (True, False):
+        monkeypatch.setattr(ex, "FUSED", fused)
+        layers: list[tuple[int, int, int]] = []
+        result = ex.search(
+            claim,
+            9,
+            ["1/3", "1/2", "1"],
+            [1],
+            census=True,
+            on_layer=lambda *row, layers=layers: layers.append(row),
+        )
+        runs.append((result.verdict, result.counterexample, result.instances, layers))
+    assert runs[0] == runs[1]
+    assert sum(row[2] for row in runs[0][3]) > 0 or claim is CORRECTED

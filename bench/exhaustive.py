@@ -1,5 +1,6 @@
-"""``make bench``, the exhaustive engine (issue 8, section 4): Theorem 2.1, printed and
-corrected, over every line jam of at most N sites at a = 1/2, v = 1, all grid velocities.
+"""``make bench`` (bench/run.py calls ``main``), the exhaustive engine (issue 8, section 4):
+Theorem 2.1, printed and corrected, over every line jam of at most N sites at a = 1/2,
+v = 1, all grid velocities.
 
 (s1) the engine (``search.exhaustive`` on the batch kernels, both cores): instances/s,
      wall and CPU seconds for N = 14 (12 with --quick), the printed theorem as a census
@@ -8,7 +9,8 @@ corrected, over every line jam of at most N sites at a = 1/2, v = 1, all grid ve
      smaller N, instances/s, and the ratio engine / spec (target >= 100x);
 (s3) what bounds the engine: particle updates of the life-time kernel per instance and
      per second, against the compiled ``impl.Ring`` step on a long line of particles;
-(s4) with --full: N = 16 at a = 1/2 and N = 12 at a = 1/3 (target < 10 minutes each).
+(s4) with --full (python bench/exhaustive.py --full): N = 16 at a = 1/2 and N = 12 at
+     a = 1/3 (target < 10 minutes each).
 
 Nothing here asserts a time; the targets are printed beside the measured figures.  The
 machine is shared: CPU seconds are printed beside wall seconds.
