@@ -19,6 +19,7 @@ machine is shared: CPU seconds are printed beside wall seconds.
 from __future__ import annotations
 
 import dataclasses
+import os
 import sys
 import time
 from fractions import Fraction
@@ -121,7 +122,8 @@ def main() -> list[str]:
     quick = "--quick" in sys.argv
     full = "--full" in sys.argv
     sites, spec_sites = (12, 6) if quick else (14, 8)
-    lines = [f"search: numba threads {kernels_threads()}"]
+    load = ", ".join(f"{x:.1f}" for x in os.getloadavg())
+    lines = [f"search: numba threads {kernels_threads()}, load average {load} (2 cores)"]
     ex.search(CLAIMS["corrected"], 4, ["1/2"], [1])  # load the compiled kernels
     rates = {}
     for name, claim in CLAIMS.items():

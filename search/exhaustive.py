@@ -255,6 +255,11 @@ def check_inputs(
 ) -> tuple[int, tuple[Fraction, ...], tuple[Fraction, ...]]:
     """The search's parameters, refused (ModelError) before any work when outside the
     claim's hypotheses."""
+    if claim.domain.signed or claim.domain.construction is not None:
+        raise ModelError(
+            f"{claim.id}: its instances are listed (a construction or signed particles), not "
+            "enumerated; run it through blank_traffic.search.engines"
+        )
     if isinstance(max_sites, bool) or not isinstance(max_sites, int) or max_sites < 1:
         raise ModelError(f"--max-sites must be a whole number >= 1, got {max_sites!r}")
     a_s, v_s = fraction_list(a_values, "--a"), fraction_list(v_values, "--v")

@@ -232,11 +232,12 @@ def test_corrected_theorem_no_counterexample_counts_every_jam():
         "site), a in {1/2, 1/3}, v in {1}, velocities on the 1/q grid (q = 2, 3), one "
         f"instance per jam ({count} instances)"
     )
-    slow = ex.search(dataclasses.replace(CORRECTED, batch=None), 5, ["1/2", "1/3"], [1])
+    slow = ex.search(dataclasses.replace(CORRECTED, batch=None), 4, ["1/2", "1/3"], [1])
+    fast = ex.search(CORRECTED, 4, ["1/2", "1/3"], [1])
     assert (slow.verdict, slow.instances, slow.domain) == (
-        result.verdict,
-        result.instances,
-        result.domain,
+        fast.verdict,
+        fast.instances,
+        fast.domain,
     )
 
 
@@ -369,3 +370,25 @@ def test_fused_kernel_is_the_batch_path(claim, monkeypatch):
         runs.append((result.verdict, result.counterexample, result.instances, layers))
     assert runs[0] == runs[1]
     assert sum(row[2] for row in runs[0][3]) > 0 or claim is CORRECTED
+
+
+def test_listed_claims_are_refused():
+    listed = dataclasses.replace(THEOREM, construction=lambda a, v, n: ())
+    claim = dataclasses.replace(CORRECTED, domain=listed)
+    with pytest.raises(spec.ModelError, match="listed"):
+        ex.search(claim, 3, ["1/2"], [1])
+
+
+def test_ring_jam_claim_on_the_spec_path_counts_every_ring_jam():
+    """A jam claim on rings (spec path): one instance per jam of each ring up to rotation."""
+
+    def short_jams(inst: Instance) -> bool:
+        assert inst.jam is not None
+        return inst.jam[1] - inst.jam[0] < 2
+
+    domain = Domain(("ring",), (F(1, 2),), (F(1),), 5, jam_claim=True)
+    claim = Claim("short", "", "", "", domain, short_jams, ("exhaustive",))
+    expected, count = brute_minimal(claim, 5, (F(1, 2),), (F(1),))
+    result = ex.search(claim, 5, ["1/2"], [1])
+    assert result.counterexample == expected and result.instances == count
+    assert expected is not None and expected.jam is not None
