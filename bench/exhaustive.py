@@ -118,12 +118,24 @@ def bound(sites: int) -> list[str]:
     ]
 
 
+class Lines(list):
+    """The lines to print; echoed as they come when run as a script (long runs)."""
+
+    echo = False
+
+    def append(self, line: str) -> None:
+        super().append(line)
+        if self.echo:
+            print(line, flush=True)
+
+
 def main() -> list[str]:
     quick = "--quick" in sys.argv
     full = "--full" in sys.argv
     sites, spec_sites = (12, 6) if quick else (14, 8)
     load = ", ".join(f"{x:.1f}" for x in os.getloadavg())
-    lines = [f"search: numba threads {kernels_threads()}, load average {load} (2 cores)"]
+    lines = Lines()
+    lines.append(f"search: numba threads {kernels_threads()}, load average {load} (2 cores)")
     ex.search(CLAIMS["corrected"], 4, ["1/2"], [1])  # load the compiled kernels
     rates = {}
     for name, claim in CLAIMS.items():
@@ -141,7 +153,8 @@ def main() -> list[str]:
             f"in {wall:.1f} s, {result.instances / wall:.3e} instances/s; engine / spec "
             f"{rates[name] / (result.instances / wall):.0f}x   (target >= 100x)"
         )
-    lines += bound(sites)
+    for line in bound(sites):
+        lines.append(line)
     if full:
         for a, most in (("1/2", 16), ("1/3", 12)):
             result, wall, cpu = timed(CLAIMS["corrected"], most, a)
@@ -160,4 +173,5 @@ def kernels_threads() -> int:
 
 
 if __name__ == "__main__":
-    print("\n".join(main()))
+    Lines.echo = True
+    main()

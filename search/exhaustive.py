@@ -179,11 +179,10 @@ def fast_chunk(shard: Shard) -> Tally:
 
     lay = en.layer(shard.boundary, shard.sites, shard.grid)
     path = shard.claim.batch
-    fused = getattr(kernels, f"fused_{path.name}", None) if isinstance(path, FastPath) else None
-    if fused is not None and shard.boundary == "line" and shard.claim.domain.jam_claim and FUSED:
-        count, fails, least = fused(lay, shard.start, shard.stop, *path.args)
-        found = None if least is None else Found(least[0], least[1], least[2])
-        return Tally(count, fails, found)
+    if isinstance(path, FastPath) and FUSED:
+        fused = getattr(kernels, f"fused_{path.name}", None)
+        if fused is not None and shard.boundary == "line" and shard.claim.domain.jam_claim:
+            return fused_chunk(fused, lay, shard, path.args)
     windows = en.fill(lay, shard.start, shard.stop)
     ranks = np.arange(shard.start, shard.stop, dtype=np.int64)
     if shard.boundary == "ring":
@@ -216,6 +215,13 @@ def fast_chunk(shard: Shard) -> Tally:
         jam = None if jam_array is None else (int(jam_array[best, 0]), int(jam_array[best, 1]))
         found = Found(int(particles.min()), int(ranks[rows[best]]), jam)
     return Tally(int(np.count_nonzero(codes >= 0)), len(failing), found)
+
+
+def fused_chunk(fused: Any, lay: en.Layer, shard: Shard, args: tuple[Any, ...]) -> Tally:
+    """A chunk through a fused kernel (enumeration, jams and claim in one pass)."""
+    count, fails, least = fused(lay, shard.start, shard.stop, *args)
+    found = None if least is None else Found(least[0], least[1], least[2])
+    return Tally(count, fails, found)
 
 
 def layer_shards(claim: Claim, lay: en.Layer, fast: bool, split: bool) -> list[Shard]:
