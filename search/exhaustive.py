@@ -33,13 +33,18 @@ from blank_traffic.spec import ModelError, jams, positive
 from blank_traffic.sweep import check_scheduler, sweep
 
 from . import enumerate as en
-from .claims import Claim, Instance, Result
+from .claims import Claim, Domain, Instance, Result
 
 ENGINE = "exhaustive"
+#: ``Domain.instance_ok`` when a claim sets none.
+DEFAULT_INSTANCE_OK = Domain((), (), (), 1).instance_ok
 #: Strings of a layer evaluated per call of a fast path (memory: CHUNK x sites x 8 bytes).
 CHUNK = 1 << 17
 #: Strings per spec-path chunk (between budget checks).
 SPEC_CHUNK = 1 << 10
+#: Use a fast path's fused kernel (enumeration, jams and claim in one pass) when it has one;
+#: the claim's ``instance_ok`` must then be the default (the fused kernels decide no other).
+FUSED = True
 #: A layer of more strings than this is split into shards by prefix for a scheduler.
 SHARD = 1 << 16
 
@@ -173,6 +178,11 @@ def fast_chunk(shard: Shard) -> Tally:
     from . import kernels
 
     lay = en.layer(shard.boundary, shard.sites, shard.grid)
+    path = shard.claim.batch
+    if isinstance(path, FastPath) and FUSED:
+        fused = getattr(kernels, f"fused_{path.name}", None)
+        if fused is not None and shard.boundary == "line" and shard.claim.domain.jam_claim:
+            return fused_chunk(fused, lay, shard, path.args)
     windows = en.fill(lay, shard.start, shard.stop)
     ranks = np.arange(shard.start, shard.stop, dtype=np.int64)
     if shard.boundary == "ring":
@@ -205,6 +215,13 @@ def fast_chunk(shard: Shard) -> Tally:
         jam = None if jam_array is None else (int(jam_array[best, 0]), int(jam_array[best, 1]))
         found = Found(int(particles.min()), int(ranks[rows[best]]), jam)
     return Tally(int(np.count_nonzero(codes >= 0)), len(failing), found)
+
+
+def fused_chunk(fused: Any, lay: en.Layer, shard: Shard, args: tuple[Any, ...]) -> Tally:
+    """A chunk through a fused kernel (enumeration, jams and claim in one pass)."""
+    count, fails, least = fused(lay, shard.start, shard.stop, *args)
+    found = None if least is None else Found(least[0], least[1], least[2])
+    return Tally(count, fails, found)
 
 
 def layer_shards(claim: Claim, lay: en.Layer, fast: bool, split: bool) -> list[Shard]:
@@ -244,6 +261,11 @@ def check_inputs(
 ) -> tuple[int, tuple[Fraction, ...], tuple[Fraction, ...]]:
     """The search's parameters, refused (ModelError) before any work when outside the
     claim's hypotheses."""
+    if claim.domain.signed or claim.domain.construction is not None:
+        raise ModelError(
+            f"{claim.id}: its instances are listed (a construction or signed particles), not "
+            "enumerated; run it through blank_traffic.search.engines"
+        )
     if isinstance(max_sites, bool) or not isinstance(max_sites, int) or max_sites < 1:
         raise ModelError(f"--max-sites must be a whole number >= 1, got {max_sites!r}")
     a_s, v_s = fraction_list(a_values, "--a"), fraction_list(v_values, "--v")
@@ -313,7 +335,9 @@ def order_key(claim: Claim, inst: Instance, particles: int) -> tuple[Any, ...]:
 
 
 def uses_fast_path(claim: Claim) -> bool:
-    if claim.batch is None:
+    """Whether the claim runs on its fast path: it has one, and no further hypothesis on
+    instances (``Domain.instance_ok``) that the fast path would have to decide too."""
+    if claim.batch is None or claim.domain.instance_ok is not DEFAULT_INSTANCE_OK:
         return False
     from blank_traffic.extras import require
 
@@ -432,6 +456,7 @@ def finish(
     return Result(claim.id, ENGINE, "no-counterexample", text, state.instances, seconds, None)
 
 
-#: Fast paths of ring claims (``search.kernels``): admissibility kept by T, order kept by sigma.
+#: Fast paths (``search.kernels``) of adm-preservation (T x admissible) and order-and-collision
+#: (sigma keeps every particle, in order), rings and line windows.
 ADM_PRESERVATION = FastPath("adm_preservation")
 ORDER_KEPT = FastPath("order_kept")

@@ -317,6 +317,74 @@ def theorem_2_1(x, rows, ns, ms, p, q, vq, cond, life, found, first, basin_weigh
             basin_weight[j] = wt
 
 
+@njit(cache=True, parallel=True)
+def theorem_2_1_fused(start, stop, allowed, table, offsets, p, q, vq, cond, out):
+    """``theorem_2_1`` fused with the enumeration: for the line strings of ranks
+    start..stop-1 (``unrank_into``), every jam (``row_jams``), the claim tau(J) = W(BA(J))
+    as ``path_theorem_2_1`` decides it.  ``out`` (blocks, 6): per block of 1024 ranks the
+    instances, the failures and the least failure (particles, rank, n, m; rank -1 if none),
+    least by fewer particles, then smaller rank, then smaller n."""
+    length = allowed.shape[1]
+    total = stop - start
+    blocks = (total + 1023) // 1024
+    for blk in prange(blocks):
+        row = np.empty(length, np.int64)
+        pos = np.empty(length, np.int64)
+        vel = np.empty(length, np.int64)
+        ns = np.empty(length, np.int64)
+        ms = np.empty(length, np.int64)
+        count = 0
+        fails = 0
+        best_p, best_r, best_n, best_m = 0, -1, 0, 0
+        for rank in range(start + blk * 1024, min(stop, start + blk * 1024 + 1024)):
+            unrank_into(row, rank, allowed, table, offsets, q)
+            k = row_jams(row, False, q, ns, ms, True)
+            particles = 0
+            for i in range(length):
+                if row[i] >= 0:
+                    particles += 1
+            for j in range(k):
+                n, m = ns[j], ms[j]
+                life = lifetime(row, m, p, q, vq, pos, vel)
+                if cond == 2:
+                    f, _, wt = basin_corrected(row, n, m, p, q)
+                else:
+                    f, _, wt = basin_printed(row, n, m, p, q, cond == 1)
+                count += 1
+                ok = life != NONE and life == wt and (f == 1 or cond != 2)
+                if not ok:
+                    fails += 1
+                    if best_r < 0 or particles < best_p:
+                        best_p, best_r, best_n, best_m = particles, rank, n, m
+        out[blk, 0] = count
+        out[blk, 1] = fails
+        out[blk, 2] = best_p
+        out[blk, 3] = best_r
+        out[blk, 4] = best_n
+        out[blk, 5] = best_m
+
+
+def fused_theorem_2_1(lay, start, stop, cond):
+    """(instances, failures, least failure (particles, rank, (n, m)) or None) of
+    ``path_theorem_2_1`` on the line layer ``lay``, ranks start..stop-1, without
+    materialising the windows or jams (blocks merged in rank order, so the same least)."""
+    from .enumerate import segment_arrays
+
+    allowed, _, table, offsets = segment_arrays(lay)
+    blocks = (stop - start + 1023) // 1024
+    out = np.zeros((blocks, 6), np.int64)
+    if blocks:
+        grid = lay.grid
+        theorem_2_1_fused(
+            start, stop, allowed, table, offsets, grid.p, grid.q, grid.vq, CONDS[cond], out
+        )
+    least = None
+    for particles, rank, n, m in out[:, 2:].tolist():
+        if rank >= 0 and (least is None or particles < least[0]):
+            least = (particles, rank, (n, m))
+    return int(out[:, 0].sum()), int(out[:, 1].sum()), least
+
+
 # --- rings -----------------------------------------------------------------------------------
 
 
@@ -411,21 +479,109 @@ def ring_order_kept(x, q):
     return out
 
 
+@njit(cache=True, parallel=True)
+def line_admissible_after_step(x, p, q, vq):
+    """1 where T x[b] (``line_step``) is admissible on the line (e:adm-pos), else 0."""
+    rows, length = x.shape
+    out = np.zeros(rows, np.uint8)
+    for b in prange(rows):
+        pos = np.empty(length, np.int64)
+        vel = np.empty(length, np.int64)
+        count = 0
+        for i in range(length):
+            if x[b, i] >= 0:
+                pos[count] = i
+                vel[count] = x[b, i]
+                count += 1
+        line_step(pos, vel, count, p, q, vq)
+        ok = 1
+        for c in range(count):
+            if vel[c] < 0 or vel[c] > vq:
+                ok = 0
+            if c + 1 < count and not pos[c] + vel[c] // q < pos[c + 1]:
+                ok = 0
+        out[b] = ok
+    return out
+
+
+@njit(cache=True, parallel=True)
+def line_order_kept(x, q):
+    """1 where sigma moves the particles of the line window x[b] to distinct sites in the
+    same order (i + [x_i] < i_+ + [x_{i_+}] for neighbours), else 0."""
+    rows, length = x.shape
+    out = np.ones(rows, np.uint8)
+    for b in prange(rows):
+        prev = -1
+        for s in range(length):
+            if x[b, s] >= 0:
+                if prev >= 0 and not prev + x[b, prev] // q < s + x[b, s] // q:
+                    out[b] = 0
+                prev = s
+    return out
+
+
 def path_adm_preservation(batch):
-    """(e:adm-pos) is kept by T on rings: T x (``impl.batch_run``) is admissible."""
-    from blank_traffic.impl import batch_run
+    """(e:adm-pos) is kept by T: T x is admissible (rings: ``impl.batch_run``; line
+    windows: ``line_step``)."""
     from blank_traffic.spec import ModelError
 
-    if batch.boundary != "ring" or batch.jams is not None:
-        raise ModelError("the admissibility fast path needs rings, one instance each")
+    if batch.jams is not None:
+        raise ModelError("the admissibility fast path takes one instance per configuration")
+    if batch.boundary == "line":
+        return line_admissible_after_step(batch.windows, batch.p, batch.q, batch.vq)[
+            batch.rows
+        ].astype(np.int8)
+    from blank_traffic.impl import batch_run
+
     after = batch_run(batch.windows, batch.p, batch.q, batch.vq, 1, check=False)
     return ring_admissible(after, batch.q, batch.vq)[batch.rows].astype(np.int8)
 
 
 def path_order_kept(batch):
-    """sigma (e:maps) keeps the cyclic order of the particles on rings (no overtaking)."""
+    """sigma (e:maps) moves every particle without collision, keeping their order."""
     from blank_traffic.spec import ModelError
 
-    if batch.boundary != "ring" or batch.jams is not None:
-        raise ModelError("the particle-order fast path needs rings, one instance each")
-    return ring_order_kept(batch.windows, batch.q)[batch.rows].astype(np.int8)
+    if batch.jams is not None:
+        raise ModelError("the particle-order fast path takes one instance per configuration")
+    kept = line_order_kept if batch.boundary == "line" else ring_order_kept
+    return kept(batch.windows, batch.q)[batch.rows].astype(np.int8)
+
+
+@njit(cache=True, parallel=True)
+def lifetime_work(x, rows, ms, p, q):
+    """The particle updates ``lifetime`` performs on these instances (for the bench: the
+    engine's work in the unit its inner loop costs), and the steps it runs."""
+    total = rows.shape[0]
+    updates = np.zeros(total, np.int64)
+    steps = np.zeros(total, np.int64)
+    length = x.shape[1]
+    for j in prange(total):
+        pos = np.empty(length, np.int64)
+        vel = np.empty(length, np.int64)
+        row = x[rows[j]]
+        m = ms[j]
+        count = 0
+        for i in range(m + 1):
+            if row[i] >= 0:
+                pos[count] = i
+                vel[count] = row[i]
+                count += 1
+        lead = count - 1
+        limit = ceil_div(q, p) * (m + 1)
+        site = m
+        for _ in range(limit + 1):
+            steps[j] += 1
+            updates[j] += lead + 1
+            cur = pos[0] + vel[0] // q
+            for i in range(lead):
+                nxt = pos[i + 1] + vel[i + 1] // q
+                vel[i] = min(vel[i] + p, (nxt - cur - 1) * q, q)
+                pos[i] = cur
+                cur = nxt
+            vel[lead] = min(vel[lead] + p, q)
+            if not vel[lead] < q:
+                site -= 1
+                lead -= 1
+                if not (lead >= 0 and pos[lead] == site and vel[lead] < q):
+                    break
+    return updates.sum(), steps.sum()
