@@ -50,7 +50,7 @@ from blank_traffic.spec import (
 )
 
 from .claims import Claim, Domain, Instance
-from .exhaustive import theorem_2_1_path
+from .exhaustive import ADM_PRESERVATION, ORDER_KEPT, theorem_2_1_path
 
 F = Fraction
 HALF, THIRD, ONE = F(1, 2), F(1, 3), F(1)
@@ -745,6 +745,7 @@ CLAIMS: tuple[Claim, ...] = (
         adm_preserved,
         ("exhaustive", "random", "symbolic"),
         ("adm-preservation",),
+        ADM_PRESERVATION,
     ),
     Claim(
         "order-and-collision",
@@ -756,6 +757,7 @@ CLAIMS: tuple[Claim, ...] = (
         sigma_keeps_particles,
         ("exhaustive", "random", "symbolic"),
         ("order-and-collision",),
+        ORDER_KEPT,
     ),
     Claim(
         "mass-conservation",
