@@ -217,7 +217,7 @@ def cmd_prove(args: argparse.Namespace) -> int:
     if args.write_manifest:
         if args.ids:
             raise ModelError("--write-manifest runs every check; drop the ids")
-        return write_manifest(timeout)
+        return write_manifest(timeout, args.search_only)
     checks = selected(args.ids)
     records = []
     for check in checks:
@@ -248,11 +248,15 @@ def cmd_prove(args: argparse.Namespace) -> int:
     return 0
 
 
-def write_manifest(timeout: float) -> int:
-    """Every check and the search's quick tier, written to proofs/manifest.json."""
+def write_manifest(timeout: float, search_only: bool = False) -> int:
+    """Every check and the search's quick tier, written to proofs/manifest.json; with
+    ``search_only`` the symbolic entries are kept as recorded and only the search reruns."""
     from blank_traffic.search import manifest
 
-    entries = manifest.run_symbolic(timeout, log=sys.stderr)
+    if search_only:
+        entries = [e for e in manifest.load()["entries"] if e["engine"] == "symbolic"]
+    else:
+        entries = manifest.run_symbolic(timeout, log=sys.stderr)
     unknown = [e["check"] for e in entries if e["verdict"] == "unknown"]
     if unknown:
         raise ModelError(f"--write-manifest: {', '.join(unknown)} ran out of time; raise --timeout")
@@ -290,5 +294,10 @@ def register(parser: argparse.ArgumentParser) -> None:
         "--write-manifest",
         action="store_true",
         help="run every check and the search quick tier, rewrite proofs/manifest.json",
+    )
+    parser.add_argument(
+        "--search-only",
+        action="store_true",
+        help="with --write-manifest: keep the recorded checks, rerun only the search quick tier",
     )
     parser.set_defaults(run=cmd_prove)

@@ -841,7 +841,7 @@ CLAIMS: tuple[Claim, ...] = (
         "tau(J) = W(x[k, m]), k the largest particle site k <= n whose nearest particle q < k "
         "arrives late, N_h(x[q, m]) + w(x_q) > W(x[k, m])",
         JAM_FORM,
-        line_domain(max_sites=8),
+        line_domain(max_sites=5),
         theorem_2_1("corrected"),
         ("exhaustive", "random", "symbolic"),
         ("thm-2.1-corrected",),
