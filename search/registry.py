@@ -328,7 +328,8 @@ def hole_per_w(inst: Instance) -> bool:
     states = orbit(x, a, inst.v, horizon, "line")
     right = len(states[-1]) + 1
     holes = [hole_sites(s, right) for s in states]
-    pos: dict[int, list[int]] = {r: [] for r in range(len(holes[0]))}  # hole rank -> its site at each t
+    # hole rank -> its site at each t
+    pos: dict[int, list[int]] = {r: [] for r in range(len(holes[0]))}
     for hs in holes:
         for r in pos:
             pos[r].append(hs[r] if r < len(hs) else right + r)
