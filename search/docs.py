@@ -55,8 +55,15 @@ def entry_lines(entry: dict[str, Any]) -> list[str]:
         where = f"a = {cx['a']}, v = {cx['v']}, {cx['boundary']}"
         if "jam" in cx:
             where += f", jam x[{cx['jam'][0]}, {cx['jam'][1]}]"
-        config = cx["config"] if isinstance(cx["config"], str) else cx["config"]
-        out.append(f"  - minimal counterexample: `{config}` ({where})")
+        if isinstance(cx["config"], str):
+            config = cx["config"]
+        else:
+            from .cli import notation
+            from .engines import as_instance
+
+            config = notation(as_instance(cx))
+        kind = "minimal counterexample" if entry["engine"] == "exhaustive" else "counterexample"
+        out.append(f"  - {kind}: `{config}` ({where})")
         replay = cx.get("replay")
         if replay is None:
             from .cli import replay_command
