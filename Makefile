@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: install test verify lint proofs bench figures clean dist wheel-check
+.PHONY: install test verify lint proofs bench figures clean dist wheel-check search-quick search-full
 
 install: $(STAMP)
 
@@ -25,6 +25,15 @@ lint: install
 proofs: install
 	$(BIN)/blank-traffic prove --check-manifest --json proofs-report.json
 
+# The search's quick tier: every claim with its exhaustive and random engines (the symbolic
+# engine is `make proofs`), compared with proofs/manifest.json; at most 3 minutes.
+search-quick: install
+	$(BIN)/blank-traffic search --all --tier quick --check-manifest
+
+# The large tier (a few sites more, more random examples); results in search-full.json.
+search-full: install
+	$(BIN)/blank-traffic search --all --tier full --json search-full.json
+
 # The sdist and the wheel, in dist/.
 dist: install
 	rm -rf dist
@@ -34,7 +43,7 @@ dist: install
 wheel-check: dist
 	PYTHON=$(PYTHON) .ci/wheel-check.sh
 
-verify: install lint test proofs wheel-check
+verify: install lint test proofs search-quick wheel-check
 
 bench: install
 	$(BIN)/python bench/run.py

@@ -167,6 +167,7 @@ def main() -> None:
     if not args.quick:
         bench_cycle()
         print("\n".join(__import__("experiments").main()))
+    print("\n".join(__import__("exhaustive").main()))  # the exhaustive search engine
 
 
 if __name__ == "__main__":

@@ -23,6 +23,7 @@ from blank_traffic.output import PAPER, atomic_path, check_writable, provenance,
 from blank_traffic.progress import Progress
 from blank_traffic.proofs.cli import register as register_prove
 from blank_traffic.reference.cli import register_conformance, register_vectors
+from blank_traffic.search.cli import register as register_search
 from blank_traffic.spec import (
     Config,
     ModelError,
@@ -771,6 +772,7 @@ EXTENSIONS: list[tuple[str, Callable[[argparse.ArgumentParser], None]]] = [
     ("simulate", register_simulate),
     ("examples", register_examples),
     ("prove", register_prove),
+    ("search", register_search),
     ("vectors", register_vectors),
     ("conformance", register_conformance),
     ("fd", register_fd),
