@@ -321,7 +321,8 @@ def formal_checks(labels: list[Label]) -> dict[str, set[str]]:
     """label -> ids of the checks of proofs/manifest.json, with their verdicts."""
     manifest = json.loads((ROOT / "proofs" / "manifest.json").read_text())
     out: dict[str, set[str]] = {}
-    for check in manifest["checks"]:
+    checks = [dict(e, id=e["check"]) for e in manifest["entries"] if e["engine"] == "symbolic"]
+    for check in checks:
         for label in citations(check["label"], labels)[0]:
             out.setdefault(label, set()).add(f"{check['id']} ({check['verdict']})")
     return out

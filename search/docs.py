@@ -1,5 +1,5 @@
 """docs/CLAIMS.md, generated from the registry and the manifest (``blank-traffic search
---write-claims docs/CLAIMS.md``); tests/test_search_docs.py fails when the file is stale."""
+--write-claims docs/CLAIMS.md``); tests/test_search_manifest.py fails when the file is stale."""
 
 from __future__ import annotations
 

@@ -436,7 +436,7 @@ def vel_jammed(inst: Instance) -> bool:
 
 
 def nec_in_many_jams(inst: Instance) -> bool:
-    """Lemma 3.5 (l:nec-in-many-jams), second part: rho > gamma_2 -> ultimately jammed."""
+    """Lemma 3.6 (l:nec-in-many-jams), second part: rho > gamma_2 -> ultimately jammed."""
     return density(inst.config) <= gamma2(inst.v) or ultimately_jammed(inst)
 
 
@@ -585,7 +585,7 @@ def linear_growth(inst: Instance) -> bool:
 
 
 def lemma_3_7_construction(a: Fraction, v: Fraction, max_sites: int) -> tuple[Instance, ...]:
-    """Lemma 3.7 (l:01--10): holes at sites <= 0, then blocks l_1 = 1 (particles, velocity 0),
+    """Lemma 3.8 (l:01--10): holes at sites <= 0, then blocks l_1 = 1 (particles, velocity 0),
     l_2 = w^1 (holes), l_3 = w^(1 + w) (particles), as far as l_3 <= 300 sites; the jam is
     B_3 (the window's site 0 is the paper's site 0, a hole)."""
     ww = w(0, a)
@@ -986,7 +986,7 @@ CLAIMS: tuple[Claim, ...] = (
     ),
     Claim(
         "nec-in-many-jams",
-        "Lemma 3.5 (l:nec-in-many-jams)",
+        "Lemma 3.6 (l:nec-in-many-jams)",
         "The assumption in Lemma 3.3 that the configuration x is ultimately jammed ... is "
         "always satisfied if (ineq:vel-low) rho_-(x) > gamma_2 := (1 + v)^{-1}.",
         f"{CYCLE_FORM}; rho > gamma_2 implies ultimately jammed (rings with at least one hole: "
@@ -1031,8 +1031,8 @@ CLAIMS: tuple[Claim, ...] = (
         )
     ),
     Claim(
-        "lemma-3.7",
-        "Lemma 3.7 (l:01--10), its construction",
+        "lemma-3.8",
+        "Lemma 3.8 (l:01--10), its construction",
         "the block B_{k+1} corresponds to a jam of length l_{k+1} and ... all particles to the "
         "left of this jam lie in the segment x[1, n_k] ... Therefore by Theorem 2.1 all these "
         "particles belong to the basin of attraction of this jam and hence will join it",
@@ -1171,13 +1171,13 @@ BY_ID: dict[str, Claim] = {c.id: c for c in CLAIMS}
 #: Statements with no finite form, and why (docs/CLAIMS.md lists them).
 NO_FINITE_FORM: tuple[tuple[str, str], ...] = (
     (
-        "Lemma 3.4 (l:reg-necessity) and its Corollary",
+        "Lemma 3.4 (l:reg-necessity) and Corollary 3.5",
         "they need Reg(x) > 0, i.e. defects growing linearly along infinitely many holes; every "
         "space-periodic configuration is regular and a finite window has no infinite life-time "
         "jam, so no finite configuration satisfies the hypothesis",
     ),
     (
-        "Lemma 3.6 (l:reg-prop) (a)-(c)",
+        "Lemma 3.7 (l:reg-prop) (a)-(c)",
         "Reg-bar(x) = limsup |G_k|/m_k over infinitely many gaps between infinite life-time jams; "
         "on a ring |G_k| is bounded while m_k grows, so Reg-bar = Reg = 0 and (a)-(c) hold "
         "trivially; a finite window has no infinite life-time jam",
@@ -1189,13 +1189,13 @@ NO_FINITE_FORM: tuple[tuple[str, str], ...] = (
         "limit",
     ),
     (
-        "Lemma 3.5 (l:nec-in-many-jams), first part ('is a necessary one')",
+        "Lemma 3.6 (l:nec-in-many-jams), first part ('is a necessary one')",
         "a statement about which hypotheses a proof needs, not about configurations",
     ),
     (
-        "Lemma 3.7 (l:01--10), its conclusion rho_- = 0, rho_+ = 1, V_- = 0, V_+ = 1",
+        "Lemma 3.8 (l:01--10), its conclusion rho_- = 0, rho_+ = 1, V_- = 0, V_+ = 1",
         "lower and upper limits along blocks of lengths w^(n_k), the fourth block already has "
-        "w^(1 + w + w^(1+w)) sites; the construction's jam claim is checked (lemma-3.7)",
+        "w^(1 + w + w^(1+w)) sites; the construction's jam claim is checked (lemma-3.8)",
     ),
     (
         "Appendix (a), (b) on the segments I_i(t)",

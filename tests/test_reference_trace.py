@@ -90,7 +90,9 @@ def test_every_uncovered_label_says_why(table: list[trace.Row]) -> None:
 
 def test_every_name_in_the_table_exists(table: list[trace.Row]) -> None:
     manifest = {
-        c["id"] for c in json.loads((ROOT / "proofs" / "manifest.json").read_text())["checks"]
+        c["check"]
+        for c in json.loads((ROOT / "proofs" / "manifest.json").read_text())["entries"]
+        if c["engine"] == "symbolic"
     }
     errata = (ROOT / "docs" / "ERRATA.md").read_text()
     fields = set(
