@@ -95,7 +95,7 @@ def test_e15_join_and_leave_in_one_step() -> None:
 
 
 def test_e16_full_ring_has_no_jam() -> None:
-    """Lemma 3.6 (l:nec-in-many-jams) at rho = 1: the ring '0' has density 1 > gamma_2 and no jam ever."""
+    """Lemma 3.6 (l:nec-in-many-jams) at rho = 1: the ring '0' (density 1 > gamma_2) has no jam."""
     ring = inst("0", "1/2", "ring")
     assert spec.density(ring.config) > spec.gamma2(1)
     assert not registry.ultimately_jammed(ring)
