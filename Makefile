@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: install test verify lint proofs bench clean
+.PHONY: install test verify lint proofs bench clean mutation
 
 install: $(STAMP)
 
@@ -32,3 +32,8 @@ bench: install
 
 clean:
 	rm -rf $(VENV) build dist *.egg-info .pytest_cache .mypy_cache .ruff_cache .hypothesis
+
+# Mutation testing (slow: see docs/RELIABILITY.md for the time it takes); TARGET=spec|impl|proofs|all
+TARGET ?= all
+mutation: install
+	$(BIN)/python tools/mutation.py $(TARGET) --max-children 1

@@ -1,0 +1,139 @@
+"""Run mutmut on spec/, impl/, proofs/encode.py and proofs/lifetimes.py (``make mutation``).
+
+mutmut 3 names a mutant after its file's path (``spec/model.py`` -> ``spec.model``) and
+records which tests reach a function by the function's runtime module
+(``blank_traffic.spec.model``).  The repository maps ``spec/`` to ``blank_traffic.spec``
+(pyproject package-dir), so the two names differ and every mutant would be "no tests".
+This script therefore stages the package in its installed shape,
+
+    build/mutation/blank_traffic/{*.py, spec/, impl/, proofs/}, tests/, pyproject.toml
+
+and runs mutmut there: mutmut copies that tree to build/mutation/mutants/ and puts it first
+on sys.path, ahead of the editable install's finder, so the tests import the mutated copy.
+The mutmut settings are [tool.mutmut] in pyproject.toml (paths relative to the staged
+tree); ``TARGET`` narrows ``only_mutate`` to one part.
+
+    python tools/mutation.py spec|impl|proofs|all [--max-children N]
+
+Writes build/mutation/results-TARGET.txt (every mutant and its status) and prints the
+counts, the score and the wall time.  Killed means a test failed, timed out, or the
+mutant crashed the test process; the score is killed / (all - skipped), so a mutant that
+no selected test reaches counts as a survivor.
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import shutil
+import subprocess
+import sys
+import time
+import tomllib
+from collections import Counter
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+STAGE = ROOT / "build" / "mutation"
+
+TARGETS = {
+    "spec": ["blank_traffic/spec/*"],
+    "impl": ["blank_traffic/impl/*"],
+    "proofs": ["blank_traffic/proofs/encode.py", "blank_traffic/proofs/lifetimes.py"],
+}
+TARGETS["all"] = [p for name in ("spec", "impl", "proofs") for p in TARGETS[name]]
+
+MAX_EXAMPLES = 25
+
+KILLED = {"killed", "timeout", "segfault", "caught by type check"}
+
+
+def toml_list(values: list[str]) -> str:
+    return "[" + ", ".join(f'"{v}"' for v in values) + "]"
+
+
+def stage(target: str) -> None:
+    """Copy the package into build/mutation in its installed layout (keeps mutants/ if the
+    sources are unchanged, so an interrupted run resumes)."""
+    STAGE.mkdir(parents=True, exist_ok=True)
+    pkg = STAGE / "blank_traffic"
+    if pkg.exists():
+        shutil.rmtree(pkg)
+    ignore = shutil.ignore_patterns("__pycache__", "*.pyc")
+    shutil.copytree(ROOT / "blank_traffic", pkg, ignore=ignore)
+    for part in ("spec", "impl", "proofs"):
+        shutil.copytree(ROOT / part, pkg / part, ignore=ignore)
+    if (STAGE / "tests").exists():
+        shutil.rmtree(STAGE / "tests")
+    shutil.copytree(ROOT / "tests", STAGE / "tests", ignore=ignore)
+    # Fewer Hypothesis examples per property (still derandomized): each mutant reruns the
+    # tests that reach it, so the default 100 examples would make a run take hours.
+    with open(STAGE / "tests" / "conftest.py", "a", encoding="utf-8") as conftest:
+        conftest.write(
+            '\nsettings.register_profile("mutation", parent=settings.get_profile("blank-traffic"),'
+            f" max_examples={MAX_EXAMPLES})\n"
+            'settings.load_profile("mutation")\n'
+        )
+    text = (ROOT / "pyproject.toml").read_text(encoding="utf-8")
+    only = f"only_mutate = {toml_list(TARGETS[target])}"
+    text, n = re.subn(r"^only_mutate = \[.*?\]$", only, text, flags=re.M | re.S)
+    if n != 1:
+        sys.exit("pyproject.toml: [tool.mutmut] needs one only_mutate = [...] line")
+    if target == "proofs":
+        # encode.py and lifetimes.py are reached by the proofs tests only.
+        selection = toml_list(["tests/test_proofs_encode.py", "tests/test_mutants_proofs.py"])
+        text = re.sub(
+            r"^pytest_add_cli_args_test_selection = \[.*?\]$",
+            f"pytest_add_cli_args_test_selection = {selection}",
+            text,
+            flags=re.M | re.S,
+        )
+    # The staged tree has no README.md: collect only the selected test files.
+    text = text.replace('testpaths = ["tests", "README.md"]', 'testpaths = ["tests"]')
+    text = text.replace(' --doctest-glob=README.md"', '"')
+    (STAGE / "pyproject.toml").write_text(text, encoding="utf-8")
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description="mutation testing with mutmut (see docstring)")
+    parser.add_argument("target", choices=sorted(TARGETS))
+    parser.add_argument("--max-children", type=int, default=1)
+    parser.add_argument("--fresh", action="store_true", help="forget earlier results")
+    args = parser.parse_args()
+    if args.fresh and (STAGE / "mutants").exists():
+        shutil.rmtree(STAGE / "mutants")
+    stage(args.target)
+    mutmut = Path(sys.executable).parent / "mutmut"
+    start = time.monotonic()
+    run = subprocess.run(
+        [str(mutmut), "run", "--max-children", str(args.max_children)], cwd=STAGE, check=False
+    )
+    elapsed = time.monotonic() - start
+    listing = subprocess.run(
+        [str(mutmut), "results", "--all", "true"],
+        cwd=STAGE,
+        check=False,
+        capture_output=True,
+        text=True,
+    ).stdout
+    patterns = [re.compile(p.replace(".", r"\.").replace("*", ".*")) for p in TARGETS[args.target]]
+    rows = []
+    for line in listing.splitlines():
+        name, _, status = line.strip().rpartition(": ")
+        path = "/".join(name.split(".")[:-1]).split("/x_")[0].split("/xǁ")[0]
+        if name and any(p.match(path + ".py") or p.match(path + "/") for p in patterns):
+            rows.append((name, status))
+    (STAGE / f"results-{args.target}.txt").write_text(
+        "".join(f"{n}: {s}\n" for n, s in rows), encoding="utf-8"
+    )
+    counts = Counter(s for _, s in rows)
+    total = len(rows) - counts["skipped"]
+    killed = sum(counts[s] for s in KILLED)
+    print(f"mutation {args.target}: {dict(counts)}")
+    if total:
+        print(f"score {killed}/{total} = {100 * killed / total:.1f}% in {elapsed:.0f} s")
+    return run.returncode
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
