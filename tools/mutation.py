@@ -29,7 +29,6 @@ import shutil
 import subprocess
 import sys
 import time
-import tomllib
 from collections import Counter
 from pathlib import Path
 
@@ -43,6 +42,20 @@ TARGETS = {
 }
 TARGETS["all"] = [p for name in ("spec", "impl", "proofs") for p in TARGETS[name]]
 
+#: The tests each part's mutants are run against: the fast ones that reach it (a mutant
+#: reruns every selected test that reaches its function; the engine tests take a minute).
+TESTS = {
+    "spec": [
+        "tests/test_spec_properties.py",
+        "tests/test_paper_examples.py",
+        "tests/test_bad_input.py",
+        "tests/test_impl_errors.py",
+        "tests/test_mutants_spec.py",
+    ],
+    "impl": ["tests/test_impl.py", "tests/test_impl_errors.py", "tests/test_mutants_impl.py"],
+    "proofs": ["tests/test_proofs_encode.py", "tests/test_mutants_proofs.py"],
+}
+TESTS["all"] = sorted({t for name in ("spec", "impl", "proofs") for t in TESTS[name]})
 MAX_EXAMPLES = 25
 
 KILLED = {"killed", "timeout", "segfault", "caught by type check"}
@@ -79,15 +92,15 @@ def stage(target: str) -> None:
     text, n = re.subn(r"^only_mutate = \[.*?\]$", only, text, flags=re.M | re.S)
     if n != 1:
         sys.exit("pyproject.toml: [tool.mutmut] needs one only_mutate = [...] line")
-    if target == "proofs":
-        # encode.py and lifetimes.py are reached by the proofs tests only.
-        selection = toml_list(["tests/test_proofs_encode.py", "tests/test_mutants_proofs.py"])
-        text = re.sub(
-            r"^pytest_add_cli_args_test_selection = \[.*?\]$",
-            f"pytest_add_cli_args_test_selection = {selection}",
-            text,
-            flags=re.M | re.S,
-        )
+    selection = toml_list(TESTS[target])
+    text, n = re.subn(
+        r"^pytest_add_cli_args_test_selection = \[.*?\]$",
+        f"pytest_add_cli_args_test_selection = {selection}",
+        text,
+        flags=re.M | re.S,
+    )
+    if n != 1:
+        sys.exit("pyproject.toml: [tool.mutmut] needs pytest_add_cli_args_test_selection")
     # The staged tree has no README.md: collect only the selected test files.
     text = text.replace('testpaths = ["tests", "README.md"]', 'testpaths = ["tests"]')
     text = text.replace(' --doctest-glob=README.md"', '"')

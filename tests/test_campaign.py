@@ -1,0 +1,727 @@
+"""The bad-input campaign (issue 10, section 2; the classes are tabled in docs/RELIABILITY.md).
+
+Thousands of malformed calls through every public function of blank_traffic.spec and
+blank_traffic.impl and hundreds of malformed command lines through
+``blank_traffic.cli.main(argv)``, each asserting the promise: a ModelError (the CLI: exit
+status 2 and exactly one line on stderr), or success for valid input; no other
+exception, no traceback, and at most ``BOUND`` seconds of wall time per call.
+
+The calls run in a forked child of the test process (in-process code, no new
+interpreter): a call that hangs inside C code (``Fraction("1e999999999")`` computes
+10**999999999 before any check) cannot be interrupted by a signal, so the parent kills the
+child after ``BOUND`` seconds, records the hang and forks a fresh child for the rest.  The
+child's address space is capped, so a run that would need gigabytes fails as a
+MemoryError (a failure: the promise is a ModelError with the estimate) instead of
+swapping the shared machine.
+
+Failures that other helpers are fixing are listed in ``OPEN`` with their exact calls; the
+test fails on any failure not listed, and on any listed one that has been fixed (so that
+the list only shrinks, and says exactly what is still open).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import json
+import math
+import os
+import resource
+import select
+import signal
+import time
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Any
+
+import pytest
+from blank_traffic.spec import ModelError
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from blank_traffic import spec
+
+np = pytest.importorskip("numpy")
+impl = pytest.importorskip("blank_traffic.impl")
+
+#: Wall-clock bound of one call, seconds (a refusal must come before any heavy work).
+BOUND = 1.0
+#: Extra address space the child may take beyond what the test process has (bytes).
+HEADROOM = 3 * 2**30
+
+OK, REFUSED = "ok", "refused"  # the two outcomes the promise allows
+EITHER = "either"  # valid or not, as long as it is one of the two
+MUST_REFUSE = "must-refuse"
+MUST_ACCEPT = "must-accept"
+
+
+@dataclass(frozen=True)
+class Call:
+    """One campaign call: an id (the exact call, for reports), a thunk, what is expected."""
+
+    id: str
+    run: Callable[[], object]
+    expect: str = EITHER
+
+
+def classify_api(thunk: Callable[[], object]) -> str:
+    try:
+        result = thunk()
+        if isinstance(result, Iterator):  # generators do their work when consumed
+            for _ in zip(range(100), result, strict=False):
+                pass
+    except ModelError as err:
+        message = str(err)
+        if not message or "\n" in message:
+            return f"bad: ModelError message is not one line: {message!r}"
+        return REFUSED
+    except BaseException as err:  # noqa: BLE001 - the point: anything else is a failure
+        return f"bad: {type(err).__name__}: {str(err)[:120]}"
+    return OK
+
+
+class _Sink(io.StringIO):
+    """stdout of a CLI call: like ``| head -c 65536``, a broken pipe after 64 KiB, so that
+    a command that streams its output ends, and one that first computes everything hangs."""
+
+    def write(self, text: str) -> int:
+        if self.tell() + len(text) > 65536:
+            raise BrokenPipeError
+        return super().write(text)
+
+
+def classify_cli(argv: list[str]) -> str:
+    from blank_traffic.cli import main
+
+    out, err = _Sink(), io.StringIO()
+    try:
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            code = main(argv)
+    except SystemExit as exit_:
+        code = exit_.code if isinstance(exit_.code, int) else 2
+    except BaseException as error:  # noqa: BLE001
+        return f"bad: {type(error).__name__}: {str(error)[:120]}"
+    lines = err.getvalue().splitlines()
+    if code == 0:
+        return OK
+    if code == 2 and len(lines) == 1 and "Traceback" not in lines[0]:
+        return REFUSED
+    return f"bad: exit {code}, stderr {lines[:3]!r}"
+
+
+def _address_space() -> int:
+    with open("/proc/self/statm") as handle:
+        return int(handle.read().split()[0]) * os.sysconf("SC_PAGE_SIZE")
+
+
+def run_isolated(
+    thunks: list[Callable[[], str]], bound: float = BOUND, cwd: str | None = None
+) -> list[tuple[str, float]]:
+    """(outcome, seconds) of each thunk, run in order in forked children (see the module
+    docstring): "hang" when one took more than ``bound`` s and was killed, "crash" when
+    the child died."""
+    results: list[tuple[str, float] | None] = [None] * len(thunks)
+    start = 0
+    while start < len(thunks):
+        read, write = os.pipe()
+        pid = os.fork()
+        if pid == 0:  # the child: run from ``start``, one JSON line per finished call
+            os.close(read)
+            try:
+                limit = _address_space() + HEADROOM
+                resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+                signal.signal(signal.SIGINT, signal.SIG_DFL)
+                if cwd is not None:  # relative output paths land there, not in the repo
+                    os.chdir(cwd)
+                for k in range(start, len(thunks)):
+                    os.write(write, (json.dumps(["start", k]) + "\n").encode())
+                    t0 = time.monotonic()
+                    outcome = thunks[k]()
+                    seconds = time.monotonic() - t0
+                    os.write(write, (json.dumps(["end", k, outcome, seconds]) + "\n").encode())
+            finally:
+                os._exit(0)
+        os.close(write)
+        current, buffer, deadline = start, b"", time.monotonic() + bound + 5
+        with os.fdopen(read, "rb", buffering=0) as pipe:
+            while True:
+                ready, _, _ = select.select([pipe], [], [], max(0.0, deadline - time.monotonic()))
+                if not ready:  # the call in progress hangs
+                    os.kill(pid, signal.SIGKILL)
+                    results[current] = ("hang", bound)
+                    break
+                chunk = pipe.read(65536)
+                if not chunk:  # the child exited (done, or died in a call)
+                    if current < len(thunks) and results[current] is None:
+                        results[current] = ("crash", 0.0)
+                    break
+                buffer += chunk
+                *lines, buffer = buffer.split(b"\n")
+                for line in lines:
+                    event = json.loads(line)
+                    if event[0] == "start":
+                        current, deadline = event[1], time.monotonic() + bound
+                    else:
+                        results[event[1]] = (event[2], event[3])
+                        current = event[1] + 1
+        os.waitpid(pid, 0)
+        start = current + 1 if current < len(thunks) and results[current] else current
+        while start < len(thunks) and results[start] is not None:
+            start += 1
+    return [r if r is not None else ("crash", 0.0) for r in results]
+
+
+def failures(calls: list[Call], results: list[tuple[str, float]]) -> dict[str, str]:
+    """The calls that broke the promise, with what happened."""
+    out = {}
+    for call, (outcome, seconds) in zip(calls, results, strict=True):
+        if outcome.startswith("bad") or outcome in ("hang", "crash"):
+            out[call.id] = outcome
+        elif seconds > BOUND:
+            out[call.id] = f"slow: {seconds:.1f} s"
+        elif call.expect == MUST_REFUSE and outcome != REFUSED:
+            out[call.id] = "accepted, should be refused"
+        elif call.expect == MUST_ACCEPT and outcome != OK:
+            out[call.id] = "refused, should be accepted"
+    return out
+
+
+# --- the classes of bad input (docs/RELIABILITY.md) --------------------------------------
+
+
+class _Weird:
+    def __repr__(self) -> str:
+        return "Weird()"
+
+
+#: name -> (value, expectation as a number-like parameter).  Values are built afresh per
+#: call where mutable.
+BAD_VALUES: dict[str, tuple[Callable[[], object], str]] = {
+    "None": (lambda: None, MUST_REFUSE),
+    "bytes": (lambda: b"01", MUST_REFUSE),
+    "set": (lambda: {0, 1}, MUST_REFUSE),
+    "dict": (lambda: {"a": 1}, MUST_REFUSE),
+    "object": (lambda: _Weird(), MUST_REFUSE),
+    "complex": (lambda: 1j, MUST_REFUSE),
+    "list-of-str": (lambda: ["x", "y"], MUST_REFUSE),
+    "nan": (lambda: math.nan, MUST_REFUSE),
+    "inf": (lambda: math.inf, MUST_REFUSE),
+    "-inf": (lambda: -math.inf, MUST_REFUSE),
+    "float-0.1": (lambda: 0.1, EITHER),
+    "float-0.5": (lambda: 0.5, EITHER),
+    "true": (lambda: True, EITHER),
+    "false": (lambda: False, EITHER),
+    "zero": (lambda: 0, EITHER),
+    "negative": (lambda: -1, EITHER),
+    "negative-fraction": (lambda: Fraction(-1, 2), EITHER),
+    "huge": (lambda: 10**30, EITHER),
+    "2**63": (lambda: 2**63, EITHER),
+    "2**62": (lambda: 2**62, EITHER),
+    "numpy-int64": (lambda: np.int64(2), EITHER),
+    "numpy-float": (lambda: np.float64(0.5), EITHER),
+    "str-1e999999999": (lambda: "1e999999999", MUST_REFUSE),
+    "str-1e-999999999": (lambda: "1e-999999999", MUST_REFUSE),
+    "str-arabic-digit": (lambda: "\u0663", MUST_REFUSE),
+    "str-fullwidth-digit": (lambda: "\uff10", MUST_REFUSE),
+    "str-empty": (lambda: "", MUST_REFUSE),
+    "str-junk": (lambda: "1/0", MUST_REFUSE),
+    "str-long": (lambda: "1" * 10000, MUST_REFUSE),
+    "empty-tuple": (lambda: (), EITHER),
+    "generator": (lambda: (c for c in (Fraction(0), Fraction(-1))), EITHER),
+}
+
+A = Fraction(1, 2)
+X = spec.parse("01..1.0.", A)  # a ring of 8 sites, admissible for v = 1
+JAM_X = spec.parse("..001.", A)  # the jam x[2, 3] on the line
+PARTICLES = spec.parse_signed("0 . . 1 . . -1", A)  # admissible (e:adm)
+
+
+def _batch() -> Any:
+    return impl.to_batch([X, X], A)[0]
+
+
+#: function id -> (function, positional args, keyword args): a valid call each.
+API: dict[str, tuple[Callable[..., object], tuple, dict]] = {
+    "spec.accelerate": (spec.accelerate, (X, A), {"v": 1, "boundary": "ring"}),
+    "spec.basin_by_dynamics": (spec.basin_by_dynamics, (JAM_X, 2, 3, A), {"v": 1}),
+    "spec.basin_by_theorem": (spec.basin_by_theorem, (JAM_X, 2, 3, A), {}),
+    "spec.check_admissible": (spec.check_admissible, (X,), {"v": 1, "boundary": "ring"}),
+    "spec.density": (spec.density, (X,), {"n": 0, "m": 7}),
+    "spec.fundamental_diagram": (spec.fundamental_diagram, (Fraction(1, 3), A), {"v": 1}),
+    "spec.gamma1": (spec.gamma1, (A,), {"v": 1}),
+    "spec.gamma2": (spec.gamma2, (), {"v": 1}),
+    "spec.is_admissible": (spec.is_admissible, (X,), {"v": 1, "boundary": "ring"}),
+    "spec.jam_history": (spec.jam_history, (JAM_X, 2, 3, A, 1, 5), {}),
+    "spec.jams": (spec.jams, (X,), {"boundary": "ring"}),
+    "spec.lifetime": (spec.lifetime, (JAM_X, 2, 3, A), {"v": 1, "horizon": 20}),
+    "spec.lifetime_by_theorem": (spec.lifetime_by_theorem, (JAM_X, 2, 3, A), {}),
+    "spec.n_holes": (spec.n_holes, (X, 0, 7), {}),
+    "spec.n_particles": (spec.n_particles, (X, 0, 7), {}),
+    "spec.orbit": (spec.orbit, (X, A), {"v": 1, "steps": 3, "boundary": "ring"}),
+    "spec.parse": (spec.parse, ("01..1.", A), {}),
+    "spec.parse_signed": (spec.parse_signed, ("1 . -1", A), {"origin": 0}),
+    "spec.positive": (spec.positive, (A, "a"), {}),
+    "spec.to_fraction": (spec.to_fraction, (A, "a"), {}),
+    "spec.render": (spec.render, (X, A), {"sep": None}),
+    "spec.render_signed": (spec.render_signed, (PARTICLES, A, 0, 3), {"sep": None}),
+    "spec.sigma": (spec.sigma, (X,), {"boundary": "ring"}),
+    "spec.signed_admissible": (spec.signed_admissible, (PARTICLES,), {"v": 1}),
+    "spec.signed_step": (spec.signed_step, (PARTICLES, A), {"v": 1, "reading": "figure"}),
+    "spec.space_average_velocity": (spec.space_average_velocity, (X,), {}),
+    "spec.step": (spec.step, (X, A), {"v": 1, "boundary": "ring"}),
+    "spec.time_average_velocity": (spec.time_average_velocity, (X, A), {"v": 1}),
+    "spec.travel": (spec.travel, (X, A), {"v": 1, "steps": 3, "boundary": "ring"}),
+    "spec.w": (spec.w, (Fraction(0), A), {}),
+    "spec.weight": (spec.weight, (JAM_X, 2, 3, A), {}),
+    "impl.step": (impl.step, (X, A), {"v": 1, "boundary": "ring", "backend": "numpy"}),
+    "impl.run": (impl.run, (X, A), {"v": 1, "steps": 3, "boundary": "ring", "backend": "numpy"}),
+    "impl.state": (impl.state, (X, A), {"v": 1, "boundary": "ring", "backend": "numpy"}),
+    "impl.time_average_velocity": (
+        impl.time_average_velocity,
+        (X, A),
+        {"v": 1, "backend": "numpy"},
+    ),
+    "impl.to_batch": (impl.to_batch, ([X, X], A), {"v": 1}),
+    "impl.batch_step": (impl.batch_step, (_batch(), 1, 2, 2), {"backend": "numpy"}),
+    "impl.batch_run": (impl.batch_run, (_batch(), 1, 2, 2), {"steps": 2, "backend": "numpy"}),
+    "impl.from_batch": (impl.from_batch, (_batch(), 2), {}),
+    "impl.kernels": (impl.kernels, (), {"backend": "numpy"}),
+    "impl.Ring.from_config": (impl.Ring.from_config, (X, A), {"v": 1, "backend": "numpy"}),
+    "impl.Line.from_config": (impl.Line.from_config, (JAM_X, A), {"v": 1, "backend": "numpy"}),
+    "impl.Ring.from_arrays": (
+        impl.Ring.from_arrays,
+        ([0, 1, 4, 6], [0, 2, 2, 0], 8, A),
+        {"v": 1, "scale": 2, "backend": "numpy"},
+    ),
+    "impl.Ring.run": (
+        lambda steps=2, record=False: impl.Ring.from_config(X, A, backend="numpy").run(
+            steps, record=record
+        ),
+        (),
+        {"steps": 2, "record": False},
+    ),
+    "impl.Ring.time_average_velocity": (
+        lambda max_steps=100: impl.Ring.from_config(X, A, backend="numpy").time_average_velocity(
+            max_steps
+        ),
+        (),
+        {"max_steps": 100},
+    ),
+    "impl.Units": (impl.Units, (1, 2, 2), {}),
+}
+
+
+def _fmt(value: object) -> str:
+    text = repr(value)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+#: The classes tried in each kind of argument (docs/RELIABILITY.md).
+KINDS: dict[str, list[str]] = {
+    "config": [
+        "None",
+        "bytes",
+        "set",
+        "dict",
+        "object",
+        "list-of-str",
+        "str-junk",
+        "str-arabic-digit",
+        "zero",
+        "float-0.5",
+        "nan",
+        "empty-tuple",
+        "generator",
+        "numpy-int64",
+    ],
+    "rational": [
+        "None",
+        "bytes",
+        "set",
+        "object",
+        "complex",
+        "nan",
+        "inf",
+        "-inf",
+        "float-0.1",
+        "true",
+        "zero",
+        "negative",
+        "huge",
+        "str-1e999999999",
+        "str-1e-999999999",
+        "str-arabic-digit",
+        "str-fullwidth-digit",
+        "str-empty",
+        "str-long",
+        "numpy-float",
+    ],
+    "integer": [
+        "None",
+        "bytes",
+        "object",
+        "nan",
+        "inf",
+        "float-0.5",
+        "true",
+        "negative",
+        "huge",
+        "2**63",
+        "numpy-int64",
+        "negative-fraction",
+        "str-arabic-digit",
+        "str-empty",
+    ],
+    "text": [
+        "None",
+        "bytes",
+        "set",
+        "object",
+        "zero",
+        "str-empty",
+        "str-arabic-digit",
+        "str-long",
+        "list-of-str",
+    ],
+    "flag": ["None", "zero", "str-empty", "object"],
+}
+#: Parameter name -> kind; a parameter not named here is a configuration.
+KIND_OF = {
+    **dict.fromkeys(["a", "v", "z", "rho", "value"], "rational"),
+    **dict.fromkeys(
+        ["n", "m", "steps", "horizon", "origin", "start", "stop", "p", "q", "vq", "length"],
+        "integer",
+    ),
+    **dict.fromkeys(["scale", "max_steps"], "integer"),
+    **dict.fromkeys(["boundary", "reading", "backend", "text", "sep", "name"], "text"),
+    **dict.fromkeys(["record", "check"], "flag"),
+}
+#: Arguments whose default is None or that are free labels: None or any string there may
+#: be accepted, so a bad value there must only not crash.
+LENIENT = {
+    ("spec.positive", "name"),
+    ("spec.to_fraction", "name"),
+    ("spec.render", "sep"),
+    ("spec.render_signed", "sep"),
+    ("spec.density", "n"),
+    ("spec.density", "m"),
+    ("spec.lifetime", "horizon"),
+    ("impl.Ring.time_average_velocity", "max_steps"),
+    ("impl.Ring.run", "record"),
+}
+
+
+def parameter_names(fn: Callable[..., object]) -> list[str]:
+    import inspect
+
+    return [p for p in inspect.signature(fn).parameters if p not in ("self", "cls")]
+
+
+def api_calls() -> list[Call]:
+    """Every public function's valid call, then each argument replaced by each bad value
+    of its kind."""
+    calls = []
+    for name, (fn, args, kwargs) in API.items():
+        calls.append(
+            Call(f"{name}(valid)", lambda fn=fn, a=args, k=kwargs: fn(*a, **k), MUST_ACCEPT)
+        )
+        names = parameter_names(fn)
+        slots = [(k, names[k]) for k in range(len(args))] + [(None, key) for key in kwargs]
+        for position, param in slots:
+            for label in KINDS[KIND_OF.get(param, "config")]:
+                make, expect = BAD_VALUES[label]
+
+                def thunk(fn=fn, args=args, kwargs=kwargs, position=position, key=param, make=make):
+                    a, k = list(args), dict(kwargs)
+                    if position is not None:
+                        a[position] = make()
+                    else:
+                        k[key] = make()
+                    return fn(*a, **k)
+
+                if (name, param) in LENIENT and expect == MUST_REFUSE:
+                    expect = EITHER
+                calls.append(Call(f"{name}({param}={label})", thunk, expect))
+    return calls + SPECIFIC
+
+
+def _c(ident: str, thunk: Callable[[], object], expect: str = EITHER) -> Call:
+    return Call(ident, thunk, expect)
+
+
+#: The reproducers of issue 10, section 1 (API), and the valid inputs it says are refused.
+SPECIFIC: list[Call] = [
+    _c("spec.parse(None, a)", lambda: spec.parse(None, A), MUST_REFUSE),  # type: ignore[arg-type]
+    _c("spec.parse(5, a)", lambda: spec.parse(5, A), MUST_REFUSE),  # type: ignore[arg-type]
+    _c("spec.parse(b'01', a)", lambda: spec.parse(b"01", A), MUST_REFUSE),  # type: ignore[arg-type]
+    _c("spec.parse(['0'], a)", lambda: spec.parse(["0"], A), MUST_REFUSE),  # type: ignore[arg-type]
+    _c("spec.parse('\u0663', a)", lambda: spec.parse("\u0663", A), MUST_REFUSE),
+    _c("spec.parse('\uff10', a)", lambda: spec.parse("\uff10", A), MUST_REFUSE),
+    _c("spec.step({0, -1}, a)", lambda: spec.step({0, -1}, A), MUST_REFUSE),  # type: ignore[arg-type]
+    _c("spec.step(None, a)", lambda: spec.step(None, A), MUST_REFUSE),  # type: ignore[arg-type]
+    _c("spec.step(5, a)", lambda: spec.step(5, A), MUST_REFUSE),  # type: ignore[arg-type]
+    _c("spec.lifetime(x, 5.0, 6.0, a)", lambda: spec.lifetime(JAM_X, 5.0, 6.0, A), MUST_REFUSE),  # type: ignore[arg-type]
+    _c(
+        "spec.basin_by_theorem(x, 5.0, 6.0, a)",
+        lambda: spec.basin_by_theorem(JAM_X, 5.0, 6.0, A),  # type: ignore[arg-type]
+        MUST_REFUSE,
+    ),
+    _c("spec.weight(x, 0.5, 6, a)", lambda: spec.weight(JAM_X, 0.5, 6, A), MUST_REFUSE),  # type: ignore[arg-type]
+    _c("spec.density(x, 0.5, 3)", lambda: spec.density(JAM_X, 0.5, 3), MUST_REFUSE),  # type: ignore[arg-type]
+    _c("spec.render(['x'], a)", lambda: spec.render(["x"], A), MUST_REFUSE),  # type: ignore[list-item]
+    _c("spec.signed_step(None, a)", lambda: spec.signed_step(None, A), MUST_REFUSE),  # type: ignore[arg-type]
+    _c("spec.signed_step([5], a)", lambda: spec.signed_step([5], A), MUST_REFUSE),  # type: ignore[list-item]
+    _c(
+        "spec.signed_step(p, a, reading=['figure'])",
+        lambda: spec.signed_step(PARTICLES, A, reading=["figure"]),  # type: ignore[arg-type]
+        MUST_REFUSE,
+    ),
+    _c(
+        "spec.parse_signed('1 . -1', a, origin=0.5)",
+        lambda: spec.parse_signed("1 . -1", A, origin=0.5),  # type: ignore[arg-type]
+        MUST_REFUSE,
+    ),
+    _c(
+        "spec.basin_by_theorem(x, n, m, 1/3000)",
+        lambda: spec.basin_by_theorem(
+            spec.parse("0" * 50 + ".", Fraction(1, 3000)), 0, 49, Fraction(1, 3000)
+        ),
+    ),
+    _c(
+        "spec.time_average_velocity(x, 1/10**6)",
+        lambda: spec.time_average_velocity(spec.parse("0.0.", 1), Fraction(1, 10**6)),
+    ),
+    _c("spec.orbit(x, a, steps=10**12)", lambda: spec.orbit(X, A, steps=10**12)),
+    _c("impl.run(None, a)", lambda: impl.run(None, A), MUST_REFUSE),  # type: ignore[arg-type]
+    _c("impl.run(5, a)", lambda: impl.run(5, A), MUST_REFUSE),  # type: ignore[arg-type]
+    _c("impl.run(generator, a)", lambda: impl.run((c for c in X), A, backend="numpy")),
+    _c(
+        "impl.run(x, a, steps=np.int64(5))",
+        lambda: impl.run(X, A, steps=np.int64(5), backend="numpy"),
+        MUST_ACCEPT,
+    ),
+    _c(
+        "impl.run(x, a, steps=10**12)",
+        lambda: impl.run(X, A, steps=10**12, backend="numpy"),
+    ),
+    _c(
+        "impl.Ring.run(np.int64(2))",
+        lambda: impl.Ring.from_config(X, A, backend="numpy").run(np.int64(2)),
+        MUST_ACCEPT,
+    ),
+    _c(
+        "impl.batch_run(X, 1, 2, 2, np.int64(2))",
+        lambda: impl.batch_run(_batch(), 1, 2, 2, np.int64(2), backend="numpy"),
+        MUST_ACCEPT,
+    ),
+    _c(
+        "spec.lifetime(x, 2, 3, a, horizon=np.int64(3))",
+        lambda: spec.lifetime(JAM_X, 2, 3, A, horizon=np.int64(3)),
+        MUST_ACCEPT,
+    ),
+    _c(
+        "impl.batch_step([[0, -1], [0]], 1, 2, 2)",
+        lambda: impl.batch_step([[0, -1], [0]], 1, 2, 2),
+        MUST_REFUSE,
+    ),
+    _c("impl.from_batch(X, 0)", lambda: impl.from_batch(_batch(), 0), MUST_REFUSE),
+    _c(
+        "impl.Ring.run(10**11, record=True)",
+        lambda: impl.Ring.from_config(X, A, backend="numpy").run(10**11, record=True),
+    ),
+    _c(
+        "impl.Ring.from_arrays([0], [0], 2**40, 1).to_config()",
+        lambda: impl.Ring.from_arrays([0], [0], 2**40, 1, backend="numpy").to_config(),
+    ),
+    _c(
+        "impl.time_average_velocity(x, 1/10**6)",
+        lambda: impl.time_average_velocity(spec.parse("0.0.", 1), Fraction(1, 10**6)),
+    ),
+]
+
+
+def _model_inputs_torus() -> object:
+    from blank_traffic.strategies import model_inputs
+
+    return model_inputs(boundary="torus")
+
+
+SPECIFIC.append(_c("strategies.model_inputs(boundary='torus')", _model_inputs_torus, MUST_REFUSE))
+
+
+# --- the command line --------------------------------------------------------------------
+
+BAD_TEXT = [
+    "",
+    " ",
+    "-1",
+    "0",
+    "1/0",
+    "abc",
+    "nan",
+    "inf",
+    "-inf",
+    "1e999999999",
+    "1e-999999999",
+    "1e99999999",
+    "1e309",
+    "1e30",
+    "\u0663",
+    "\uff10",
+    "9223372036854775808",
+    "4611686018427387904",
+    "1000000000000",
+    "1/3",
+    "1.5",
+    "0x10",
+    "1_000",
+    "--",
+    "1" * 5000,
+]
+
+#: (template, the slot's index in it, what a bad value there must give).
+CLI_TEMPLATES: list[list[str]] = [
+    ["simulate", "01..1.", "--a", "1/2", "--v", "1", "--steps", "3", "--boundary", "ring"],
+    ["simulate", "--random", "4", "12", "--a", "1/2", "--v", "2", "--steps", "5", "--seed", "1"],
+    ["prove", "order-and-collision", "--timeout", "30", "--json", "@JSON"],
+]
+#: Positions of the values to replace in each template (not the option names).
+CLI_SLOTS = [[1, 3, 5, 7, 9], [2, 3, 5, 7, 9, 11], [1, 3, 5]]
+
+CLI_SPECIFIC = [
+    ["simulate", "--random", "10", "30", "--a", "1/2", "--v", "4611686018427387904"],
+    ["simulate", "--random", "10", "30", "--a", "1/2", "--v", "1e30"],
+    ["simulate", "--random", "1", "9223372036854775808", "--a", "1/2"],
+    ["simulate", "--random", "1000000000", "1000000000", "--a", "1/2"],
+    ["simulate", "--random", "3", "10", "--a", "1/2", "--seed", "-1"],
+    ["simulate", "--random", "10", "30", "--a", "1/2", "--steps", "1000000000000"],
+    ["prove", "num-part", "--timeout", "inf"],
+    ["prove", "num-part", "--timeout", "nan"],
+    ["prove", "num-part", "--timeout", "1e309"],
+    ["prove", "num-part", "--json", "/nonexistent/x.json"],
+    ["simulate", "01..1.", "--a", "1e999999999"],
+    ["simulate", "01..1.", "--a", "1e-999999999"],
+    ["simulate", "01..1.", "--a", "1/2", "--v", "1e99999999"],
+    ["simulate", "01..1.", "--a", "1/2", "--steps", "1000000000000"],
+    ["simulate", "01..1.", "--a"],
+    ["simulate", "01..1."],
+    ["simulate", "01..1.", "--a", "1/2", "--bogus"],
+    ["simulate", "01..1.", "--a", "1/2", "--boundary"],
+    ["simulate", "01..1.", "--a", "1/2", "--boundary", "torus"],
+    ["simulate", "01..1.", "--a", "1/2", "extra"],
+    ["simulate", "--random", "1", "--a", "1/2"],
+    ["bogus"],
+    [],
+    ["--bogus"],
+    ["prove", "no-such-check"],
+    ["prove", "num-part", "--timeout"],
+    ["prove", "num-part", "--json"],
+    ["prove", "num-part", "--json", "/"],
+    ["prove", "num-part", "--json", "/proc/x.json"],
+    ["prove", "num-part", "--json", ""],
+]
+
+VALID_CLI = [
+    ["simulate", "01..1.", "--a", "1/2"],
+    ["simulate", "01..1.", "--a", "1/2", "--steps", "1000000000000"],
+    ["simulate", "0.", "--a", "1/2", "--boundary", "line", "--steps", "2"],
+    ["simulate", "--random", "4", "12", "--a", "1/2", "--steps", "5"],
+    ["--help"],
+    ["simulate", "--help"],
+    ["prove", "--help"],
+]
+
+
+def cli_calls(json_path: str) -> list[list[str]]:
+    out = []
+    for template, slots in zip(CLI_TEMPLATES, CLI_SLOTS, strict=True):
+        base = [json_path if t == "@JSON" else t for t in template]
+        for slot in slots:
+            for value in BAD_TEXT:
+                argv = list(base)
+                argv[slot] = value
+                out.append(argv)
+    return out + CLI_SPECIFIC
+
+
+#: Failures known on main when the campaign was written, being fixed by the owners (issue
+#: 10, section 1); the exact calls, so that each fix shows.  Keep this list exact: the test
+#: fails when one of them passes (remove it then) or a failure not listed appears.
+OPEN_API: set[str] = set()
+OPEN_CLI: set[str] = set()
+
+
+def _report(found: dict[str, str], open_: set[str], what: str) -> None:
+    new = {k: v for k, v in found.items() if k not in open_}
+    fixed = sorted(open_ - set(found))
+    lines = [f"{k}: {v}" for k, v in sorted(new.items())]
+    assert not new and not fixed, (
+        f"{what}: {len(new)} new failures:\n"
+        + "\n".join(lines)
+        + f"\nfixed, remove from OPEN: {fixed}"
+    )
+
+
+@pytest.fixture(scope="module")
+def warm() -> None:
+    """Compile and import once in the parent, so the children start warm (importing z3
+    and sympy alone can take longer than the bound on a loaded machine)."""
+    pytest.importorskip("z3")
+    import blank_traffic.proofs.checks  # noqa: F401
+
+    impl.run(X, A, steps=2)
+    from blank_traffic.cli import main
+
+    with contextlib.redirect_stdout(io.StringIO()):
+        main(["simulate", "--random", "4", "12", "--a", "1/2", "--steps", "2"])
+
+
+def test_api_campaign(warm: None) -> None:
+    calls = api_calls()
+    assert len(calls) >= 1000
+    results = run_isolated([lambda c=c: classify_api(c.run) for c in calls])
+    _report(failures(calls, results), OPEN_API, "API")
+
+
+def test_cli_campaign(warm: None, tmp_path: Any) -> None:
+    argvs = cli_calls(str(tmp_path / "report.json"))
+    calls = [Call(" ".join(a) or "(no arguments)", lambda: None, EITHER) for a in argvs]
+    calls += [Call(" ".join(a), lambda: None, MUST_ACCEPT) for a in VALID_CLI]
+    argvs += VALID_CLI
+    assert len(argvs) >= 300
+    results = run_isolated([lambda a=a: classify_cli(a) for a in argvs], cwd=str(tmp_path))
+    _report(failures(calls, results), OPEN_CLI, "CLI")
+
+
+@settings(max_examples=150)
+@given(text=st.text(max_size=30), a=st.one_of(st.text(max_size=12), st.fractions(), st.floats()))
+def test_parse_any_text(text: str, a: object) -> None:
+    [(outcome, seconds)] = run_isolated(
+        [lambda: classify_api(lambda: spec.step(spec.parse(text, a), a))]  # type: ignore[arg-type]
+    )
+    assert outcome in (OK, REFUSED) and seconds <= BOUND, (text, a, outcome, seconds)
+
+
+@settings(max_examples=150)
+@given(
+    argv=st.lists(
+        st.one_of(
+            st.sampled_from(
+                ["simulate", "prove", "--a", "--v", "--steps", "--boundary", "--random", "--seed"]
+            ),
+            st.sampled_from(BAD_TEXT[:24]),
+            st.text(alphabet="01.a/ -", max_size=8),
+        ),
+        max_size=6,
+    )
+)
+def test_any_short_command_line(
+    warm: None, tmp_path_factory: pytest.TempPathFactory, argv: list[str]
+) -> None:
+    if "prove" in argv:  # a valid prove runs checks for longer than the bound
+        argv = [a for a in argv if a != "prove"] or ["--bogus"]
+    [(outcome, seconds)] = run_isolated(
+        [lambda: classify_cli(argv)], cwd=str(tmp_path_factory.getbasetemp())
+    )
+    assert outcome in (OK, REFUSED) and seconds <= BOUND, (argv, outcome, seconds)
