@@ -25,9 +25,9 @@ import time
 from pathlib import Path
 
 import pytest
+from blank_traffic.spec import ModelError
 
 from blank_traffic import output
-from blank_traffic.spec import ModelError
 
 SEED = 20261213
 OLD = '{"old": true}\n'
@@ -130,8 +130,9 @@ def test_an_error_while_writing_keeps_the_old_file(
 def test_prove_json_is_written_atomically(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """``prove --json``: an error while the report is serialized leaves the old report."""
     pytest.importorskip("z3")
-    from blank_traffic.cli import main
     from blank_traffic.proofs import cli as prove_cli
+
+    from blank_traffic.cli import main
 
     target = tmp_path / "report.json"
     target.write_text(OLD)
