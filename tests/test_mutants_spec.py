@@ -1,1 +1,143 @@
-"""Tests that kill the mutants mutmut found surviving in spec (docs/RELIABILITY.md)."""
+"""Tests that kill the mutants mutmut found surviving in spec/ (docs/RELIABILITY.md).
+
+Each expected value is worked out by hand from the paper's definitions (the comment says
+how), or is a second, independent computation in the spec (the dynamics against the
+theorem), never the function under test read back.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction as F
+
+import pytest
+
+from blank_traffic import spec
+from blank_traffic.spec import HOLE, ModelError, NotAdmissible, parse
+
+H = HOLE
+X = parse("01..1.0.", "1/2")  # (0, 1, -1, -1, 1, -1, 0, -1): a ring of 8 sites
+
+
+# --- messages name the parameter (DESIGN.md, Errors) ------------------------------------
+
+NAMED = [
+    (lambda: spec.step(X, 0), r"^a must be positive"),
+    (lambda: spec.step(X, "1/2", 0), r"^v must be positive"),
+    (lambda: spec.orbit(X, 0), r"^a must be positive"),
+    (lambda: spec.orbit(X, "1/2", 0), r"^v must be positive"),
+    (lambda: spec.orbit(X, "1/2", steps=-1), r"^steps must be a whole number"),
+    (lambda: spec.travel(X, 0), r"^a must be positive"),
+    (lambda: spec.travel(X, "1/2", 0), r"^v must be positive"),
+    (lambda: spec.accelerate(X, 0), r"^a must be positive"),
+    (lambda: spec.accelerate(X, "1/2", 0), r"^v must be positive"),
+    (lambda: spec.time_average_velocity(X, 0), r"^a must be positive"),
+    (lambda: spec.time_average_velocity(X, "1/2", 0), r"^v must be positive"),
+    (lambda: spec.time_average_velocity((H, H), "1/2"), r"^the ring has no particles"),
+    (lambda: spec.gamma1("1/2", 0), r"^v must be positive"),
+    (lambda: spec.gamma2(0), r"^v must be positive"),
+    (lambda: spec.fundamental_diagram("x", "1/2"), r"^rho: cannot read"),
+    (lambda: spec.fundamental_diagram("1/3", "1/2", 0), r"^v must be positive"),
+    (lambda: spec.fundamental_diagram(2, "1/2"), r"^rho must lie in \[0, 1\], got 2$"),
+    (lambda: spec.is_admissible(X, 0), r"^v must be positive"),
+    (lambda: spec.check_admissible(X, 0), r"^v must be positive"),
+    (lambda: spec.density(X, 3, 2), r"^segment x\[3, 2\] is empty"),
+    (lambda: spec.space_average_velocity((H,)), r"^the configuration has no particles"),
+    (lambda: spec.step(X, "1/2", boundary="torus"), r"^boundary must be 'ring' or 'line'"),
+]
+
+
+@pytest.mark.parametrize(("call", "message"), NAMED)
+def test_messages_name_the_parameter(call, message: str) -> None:
+    with pytest.raises(ModelError, match=message):
+        call()
+
+
+# --- exact values, by hand ---------------------------------------------------------------
+
+
+def test_density_of_segments_and_defaults() -> None:
+    # (e:den-fin): N_p(x[n, m]) / (m - n + 1); particles of X at sites 0, 1, 4, 6
+    assert spec.density(X) == F(4, 8)
+    assert spec.density(X, 2, 5) == F(1, 4)
+    assert spec.density(X, 0, 0) == 1
+    assert spec.density(X, 3, 3) == 0  # n = m is a segment of one site
+    assert spec.density(X, n=1) == F(3, 7)  # sites 1..7
+    assert spec.density(X, m=2) == F(2, 3)  # sites 0..2
+
+
+def test_critical_densities() -> None:
+    # Lemma 3.1: gamma_1 = 1/(1 + w v), w = ceil(1/a); (ineq:vel-low) gamma_2 = 1/(1 + v)
+    assert spec.gamma1("1/2") == F(1, 3)
+    assert spec.gamma1("1/2", 2) == F(1, 5)
+    assert spec.gamma1("1/3", "3/2") == F(2, 11)
+    assert spec.gamma2(2) == F(1, 3)
+    assert spec.gamma2("1/2") == F(2, 3)
+
+
+def test_fundamental_diagram_values() -> None:
+    # (e:00), a = 1/2 (w = 2), v = 1: gamma_1 = 1/3, gamma_2 = 1/2
+    fd = spec.fundamental_diagram
+    assert fd("1/4", "1/2") == {1}  # min{1, (4 - 1)/2}; below gamma_1
+    assert fd("1/3", "1/2") == {1}  # both branches meet at gamma_1
+    assert fd("2/5", "1/2") == {F(3, 4), 1}  # (5/2 - 1)/2 = 3/4, and v on [gamma_1, gamma_2]
+    assert fd("1/2", "1/2") == {F(1, 2), 1}
+    assert fd("3/5", "1/2") == {F(1, 3)}  # above gamma_2: the lower branch only
+    assert fd(0, "1/2") == {1}
+    assert fd(1, "1/2") == {0}
+    assert fd("1/3", "1/2", 2) == {1, 2}  # v = 2: min{2, (3 - 1)/2}, and v on [1/5, 1/3]
+
+
+def test_accelerate_by_hand() -> None:
+    # (e:maps) A: x_i -> min{x_i + a, i_+ - i - 1, v}; particles of X at 0, 1, 4, 6
+    assert spec.accelerate(X, "1/2") == (0, 1, H, H, 1, H, F(1, 2), H)
+    assert spec.accelerate(X, "1/2", 2) == (0, F(3, 2), H, H, 1, H, F(1, 2), H)
+    # a = 2, v = 2: on the ring the last particle's room is 8 + 0 - 6 - 1 = 1; on the line v
+    assert spec.accelerate(X, 2, 2) == (0, 2, H, H, 1, H, 1, H)
+    assert spec.accelerate(X, 2, 2, "line") == (0, 2, H, H, 1, H, 2, H)
+
+
+def test_sigma_by_hand() -> None:
+    # (e:maps) sigma: each particle moves [x_i] sites, wrapping on the ring
+    assert spec.sigma(X) == (0, H, 1, H, H, 1, 0, H)
+    assert spec.sigma((H, H, H, 1)) == (1, H, H, H)
+    assert spec.sigma((H, H, H, 1), "line") == (H, H, H, H, 1)
+    assert spec.sigma((2, H, H, H)) == (H, H, 2, H)  # checked with v = 2, the largest present
+    with pytest.raises(NotAdmissible):
+        spec.sigma((1, 0), "line")
+
+
+def test_space_average_velocity_by_hand() -> None:
+    # V^space: the mean of [x_i] over the particles
+    assert spec.space_average_velocity(X) == F(1, 2)  # [0], [1], [1], [0]
+    assert spec.space_average_velocity((F(3, 2), H, H, 0)) == F(1, 2)
+    assert spec.space_average_velocity((F(5, 2), H, H, H)) == 2
+
+
+def test_time_average_velocity_by_hand() -> None:
+    # a lone particle on a ring of 4 drives at v once accelerated; a full ring never moves
+    assert spec.time_average_velocity((0, H, H, H), 1) == 1
+    assert spec.time_average_velocity((0, H, H, H, H, H), "1/2", 2) == 2
+    assert spec.time_average_velocity((0, 0, 0), "1/2") == 0
+    # two particles on 3 sites, v = 1: one of them waits every other step
+    assert spec.time_average_velocity((0, 0, H), 1) == F(1, 2)
+
+
+@pytest.mark.parametrize(
+    ("text", "a", "jam", "tau"),
+    [
+        ("..001.", "1/2", (2, 3), 4),
+        ("00.", "1", (0, 1), 2),
+        ("0.0001.", "1/2", (2, 4), 8),
+        (".0.00.", "1/3", (3, 4), 9),
+        ("000.", "1/2", (0, 2), 6),
+        ("1.0.00.", "1/2", (4, 5), 8),
+    ],
+)
+def test_lifetime_by_theorem_agrees_with_the_dynamics_where_it_holds(
+    text: str, a: str, jam: tuple[int, int], tau: int
+) -> None:
+    # e.g. "00.", a = 1: J(0) = {0, 1}, J(1) = {0} (the leader has velocity 1), J(2) empty
+    x = parse(text, a)
+    n, m = jam
+    assert spec.lifetime(x, n, m, a, horizon=200) == tau
+    assert spec.lifetime_by_theorem(x, n, m, a) == tau
