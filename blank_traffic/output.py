@@ -47,15 +47,25 @@ def provenance() -> dict[str, Any]:
 def check_writable(path: str | os.PathLike[str], option: str) -> None:
     """Refuse, before any work, a path whose folder is missing or not writable."""
     target = Path(path)
-    if target.is_dir():
-        raise ModelError(f"{option} {target}: is a folder; give a file name")
-    folder = target.parent if str(target.parent) else Path(".")
-    if not folder.is_dir():
-        raise ModelError(f"{option} {target}: the folder {folder} does not exist; create it first")
-    if not os.access(folder, os.W_OK | os.X_OK):
-        raise ModelError(f"{option} {target}: the folder {folder} is not writable")
-    if target.exists() and not os.access(target, os.W_OK):
-        raise ModelError(f"{option} {target}: the file exists and is not writable")
+    try:
+        if target.is_dir():
+            raise ModelError(f"{option} {target}: is a folder; give a file name")
+        folder = target.parent if str(target.parent) else Path(".")
+        if not folder.is_dir():
+            raise ModelError(
+                f"{option} {target}: the folder {folder} does not exist; create it first"
+            )
+        if not os.access(folder, os.W_OK | os.X_OK):
+            raise ModelError(f"{option} {target}: the folder {folder} is not writable")
+        if target.exists() and not os.access(target, os.W_OK):
+            raise ModelError(f"{option} {target}: the file exists and is not writable")
+        # os.access trusts the mode bits; only creating the temporary file proves it can be
+        # (a file system such as /proc, a name too long, a full inode table)
+        fd, probe = tempfile.mkstemp(prefix=f".{target.name}.", suffix=target.suffix, dir=folder)
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as err:
+        raise ModelError(f"{option} {target}: cannot write there: {err.strerror or err}") from None
 
 
 @contextmanager
@@ -63,9 +73,12 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[str]:
     """A temporary path beside ``path``; renamed onto it when the block ends without an
     error, removed otherwise, so ``path`` is always the old file or the complete new one."""
     target = Path(path)
-    fd, temp = tempfile.mkstemp(
-        prefix=f".{target.name}.", suffix=target.suffix, dir=target.parent or Path(".")
-    )
+    try:
+        fd, temp = tempfile.mkstemp(
+            prefix=f".{target.name}.", suffix=target.suffix, dir=target.parent or Path(".")
+        )
+    except OSError as err:
+        raise ModelError(f"cannot write {path}: {err.strerror or err}") from None
     os.close(fd)
     try:
         yield temp

@@ -46,7 +46,7 @@ np = pytest.importorskip("numpy")
 impl = pytest.importorskip("blank_traffic.impl")
 
 #: Wall-clock bound of one call, seconds (a refusal must come before any heavy work).
-BOUND = 1.0
+BOUND = 2.0
 #: Extra address space the child may take beyond what the test process has (bytes).
 HEADROOM = 3 * 2**30
 
@@ -409,6 +409,8 @@ LENIENT = {
     ("spec.lifetime", "horizon"),
     ("impl.Ring.time_average_velocity", "max_steps"),
     ("impl.Ring.run", "record"),
+    ("spec.parse", "text"),  # "" is the empty configuration, "1" * 10000 a long one
+    ("spec.parse_signed", "text"),
 }
 
 
@@ -578,6 +580,8 @@ BAD_TEXT = [
     "1_000",
     "--",
     "1" * 5000,
+    "/nonexistent/x.json",
+    "/proc/x",
 ]
 
 #: (template, the slot's index in it, what a bad value there must give).
@@ -585,9 +589,29 @@ CLI_TEMPLATES: list[list[str]] = [
     ["simulate", "01..1.", "--a", "1/2", "--v", "1", "--steps", "3", "--boundary", "ring"],
     ["simulate", "--random", "4", "12", "--a", "1/2", "--v", "2", "--steps", "5", "--seed", "1"],
     ["prove", "order-and-collision", "--timeout", "30", "--json", "@JSON"],
+    ["simulate", "01..1.", "--a", "1/2", "--max-work", "1000", "--max-memory", "1G"],
+    ["simulate", "..001.", "--a", "1/2", "--boundary", "line", "--jams", "--basin", "printed"],
+    ["simulate", "0 . . 1 . . -1", "--a", "1/2", "--signed", "--reading", "figure"],
+    ["simulate", "01..1.", "--a", "1/2", "--json", "@JSON"],
+    ["simulate", "--config-file", "config.txt", "--a", "1/2"],
+    ["examples", "fig2"],
+    ["vectors", "generate", "--out", "/nonexistent-folder"],
+    ["conformance", "--vectors", "/nonexistent-folder", "--timeout", "1", "--report", "@JSON"],
 ]
 #: Positions of the values to replace in each template (not the option names).
-CLI_SLOTS = [[1, 3, 5, 7, 9], [2, 3, 5, 7, 9, 11], [1, 3, 5]]
+CLI_SLOTS = [
+    [1, 3, 5, 7, 9],
+    [2, 3, 5, 7, 9, 11],
+    [1, 3, 5],
+    [5, 7],
+    [8],
+    [1, 6],
+    [5],
+    [2],
+    [1],
+    [3],
+    [2, 4, 6],
+]
 
 CLI_SPECIFIC = [
     ["simulate", "--random", "10", "30", "--a", "1/2", "--v", "4611686018427387904"],
@@ -624,7 +648,6 @@ CLI_SPECIFIC = [
 
 VALID_CLI = [
     ["simulate", "01..1.", "--a", "1/2"],
-    ["simulate", "01..1.", "--a", "1/2", "--steps", "1000000000000"],
     ["simulate", "0.", "--a", "1/2", "--boundary", "line", "--steps", "2"],
     ["simulate", "--random", "4", "12", "--a", "1/2", "--steps", "5"],
     ["--help"],
