@@ -10,9 +10,9 @@ from __future__ import annotations
 from fractions import Fraction as F
 
 import pytest
+from blank_traffic.spec import HOLE, ModelError, NotAdmissible, parse
 
 from blank_traffic import spec
-from blank_traffic.spec import HOLE, ModelError, NotAdmissible, parse
 
 H = HOLE
 X = parse("01..1.0.", "1/2")  # (0, 1, -1, -1, 1, -1, 0, -1): a ring of 8 sites
