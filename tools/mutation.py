@@ -15,7 +15,7 @@ tree); ``TARGET`` narrows ``only_mutate`` to one part.
 
     python tools/mutation.py spec|impl|proofs|all [--max-children N]
 
-Writes build/mutation/results-TARGET.txt (every mutant and its status) and prints the
+Writes results-TARGET.txt in build/mutation (every mutant and its status) and prints the
 counts, the score and the wall time.  Killed means a test failed, timed out, or the
 mutant crashed the test process; the score is killed / (all - skipped), so a mutant that
 no selected test reaches counts as a survivor.
