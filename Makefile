@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: install test verify lint proofs bench clean dist wheel-check mutation
+.PHONY: install test verify lint proofs bench figures clean dist wheel-check mutation
 
 install: $(STAMP)
 
@@ -38,6 +38,11 @@ verify: install lint test proofs wheel-check
 
 bench: install
 	$(BIN)/python bench/run.py
+
+# docs/figures/: every picture of docs/HYSTERESIS.md with its exact data (about a minute;
+# not part of verify; tests/test_experiments_figures.py checks the data is current)
+figures: install
+	$(BIN)/python -m blank_traffic.experiments.figures docs/figures
 
 clean:
 	rm -rf $(VENV) build dist *.egg-info .pytest_cache .mypy_cache .ruff_cache .hypothesis
