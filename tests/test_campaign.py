@@ -597,6 +597,40 @@ CLI_TEMPLATES: list[list[str]] = [
     ["examples", "fig2"],
     ["vectors", "generate", "--out", "/nonexistent-folder"],
     ["conformance", "--vectors", "/nonexistent-folder", "--timeout", "1", "--report", "@JSON"],
+    [
+        "fd",
+        "--a",
+        "1/2",
+        "--v",
+        "1",
+        "--length",
+        "6",
+        "--densities",
+        "1/3",
+        "--seeds",
+        "1",
+        "--seed",
+        "0",
+        "--json",
+        "@JSON",
+    ],
+    [
+        "hysteresis",
+        "--a",
+        "1/2",
+        "--v",
+        "1",
+        "--length",
+        "6",
+        "--protocol",
+        "gentle",
+        "--seed",
+        "0",
+        "--json",
+        "@JSON",
+    ],
+    ["atlas", "--a", "1/2", "--v", "2", "--max-length", "4", "--json", "@JSON"],
+    ["fd", "--from", "@JSON"],
 ]
 #: Positions of the values to replace in each template (not the option names).
 CLI_SLOTS = [
@@ -611,6 +645,10 @@ CLI_SLOTS = [
     [1],
     [3],
     [2, 4, 6],
+    [2, 4, 6, 8, 10, 12, 14],
+    [2, 4, 6, 8, 10, 12],
+    [2, 4, 6, 8],
+    [2],
 ]
 
 CLI_SPECIFIC = [
@@ -646,6 +684,12 @@ CLI_SPECIFIC = [
     ["prove", "num-part", "--json", ""],
 ]
 
+WARM_CLI = [
+    ["fd", "--length", "6", "--densities", "1/3", "--seeds", "1"],
+    ["hysteresis", "--length", "6"],
+    ["atlas", "--max-length", "3"],
+]
+
 VALID_CLI = [
     ["simulate", "01..1.", "--a", "1/2"],
     ["simulate", "0.", "--a", "1/2", "--boundary", "line", "--steps", "2"],
@@ -677,7 +721,8 @@ def cli_calls() -> list[list[str]]:
 
 #: Failures still open on main at 3e40b7f (merged 19:50 UTC), each for its owner to fix
 #: (docs/RELIABILITY.md): impl.Units and the unbounded runs (rules), prove --timeout and
-#: --json (search), vectors generate --out (reference).  The exact calls, so that each
+#: --json (search), vectors generate --out (reference), fd/hysteresis/atlas without a work
+#: limit (experiments; merged 20:16 UTC).  The exact calls, so that each
 #: fix shows; the test warns when one of them passes (remove it then).
 
 
@@ -712,6 +757,15 @@ OPEN_API: set[str] = {
     "spec.travel(steps=huge)",
 }
 OPEN_CLI: set[str] = {
+    "atlas --a 1/2 --v 2 --max-length 1000000000000 --json @JSON",
+    "atlas --a 1/2 --v 2 --max-length 4611686018427387904 --json @JSON",
+    "atlas --a 1/2 --v 2 --max-length 9223372036854775808 --json @JSON",
+    "fd --a 1/2 --v 1 --length 6 --densities 1/3 --seeds 1000000000000 --seed 0 --json @JSON",
+    "fd --a 1/2 --v 1 --length 6 --densities 1/3 --seeds 4611686018427387904 --seed 0 --json @JSON",
+    "fd --a 1/2 --v 1 --length 6 --densities 1/3 --seeds 9223372036854775808 --seed 0 --json @JSON",
+    "fd --a 1/2 --v 1 --length 9223372036854775808 --densities 1/3 --seeds 1 --seed 0 --json @JSON",
+    "hysteresis --a 1/2 --v 1 --length 1000000000000 --protocol gentle --seed 0 --json @JSON",
+    "hysteresis --a 1/2 --v 1 --length 1_000 --protocol gentle --seed 0 --json @JSON",
     "prove num-part --json ",
     "prove num-part --json /",
     "prove num-part --json /nonexistent/x.json",
@@ -758,8 +812,10 @@ def warm() -> None:
     impl.run(X, A, steps=2)
     from blank_traffic.cli import main
 
-    with contextlib.redirect_stdout(io.StringIO()):
+    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
         main(["simulate", "--random", "4", "12", "--a", "1/2", "--steps", "2"])
+        for argv in WARM_CLI:  # the experiments' first run compiles and imports
+            main(argv)
 
 
 def test_api_campaign(warm: None) -> None:
