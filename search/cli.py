@@ -3,7 +3,7 @@
 Examples:
   blank-traffic search --list
   blank-traffic search thm-2.1 --max-sites 5 --a 1/2,1/3
-  blank-traffic search fd --engine random --budget 30 --json fd.json
+  blank-traffic search fd --engine random --budget 30 --json search-fd.json
   blank-traffic search --claim my_module:my_claim --max-sites 6
 
 A claim is decided by an engine: exhaustive (every admissible instance up to --max-sites
