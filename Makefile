@@ -22,8 +22,12 @@ lint: install
 	$(BIN)/ruff format --check .
 	$(BIN)/mypy
 
+# Each check's solver budget (s).  thm-2.1-corrected needs about 340 s here, beyond prove's
+# default of 300; a check out of time is 'unknown', which the manifest comparison reports.
+PROVE_TIMEOUT ?= 900
+
 proofs: install
-	$(BIN)/blank-traffic prove --check-manifest --json proofs-report.json
+	$(BIN)/blank-traffic prove --check-manifest --timeout $(PROVE_TIMEOUT) --json proofs-report.json
 
 # The search's quick tier: every claim with its exhaustive and random engines (the symbolic
 # engine is `make proofs`), compared with proofs/manifest.json; at most 3 minutes.
