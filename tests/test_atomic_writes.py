@@ -127,11 +127,6 @@ def test_an_error_while_writing_keeps_the_old_file(
     assert os.listdir(tmp_path) == ["out.txt"]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="open on main at df7d6d2: prove --json writes with open(path, 'w') + json.dump "
-    "(proofs/cli.py, search helper); remove this mark when it uses output.write_json",
-)
 def test_prove_json_is_written_atomically(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """``prove --json``: an error while the report is serialized leaves the old report."""
     pytest.importorskip("z3")
