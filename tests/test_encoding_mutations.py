@@ -231,7 +231,12 @@ def test_every_proved_or_bounded_check_has_a_failing_mutation() -> None:
     from pathlib import Path
 
     manifest = json.loads((Path(enc.__file__).parent / "manifest.json").read_text())
-    holding = {c["id"] for c in manifest["checks"] if c["verdict"] in (PROVED, BOUNDED)}
+    holding = {
+        e["check"]
+        for e in manifest["entries"]
+        if e["engine"] == "symbolic" and e["verdict"] in (PROVED, BOUNDED)
+    }
+    assert holding, "the manifest records no proved or bounded check"
     killed = {check for check, _, expected in TABLE if expected != SURVIVES}
     assert holding - set(RUNS) == set(), "a proved/bounded check without encoding mutations"
     assert holding - killed == set(), "a proved/bounded check that no mutation makes fail"
