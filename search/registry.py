@@ -681,9 +681,9 @@ V1 = (ONE,)
 V12 = (ONE, F(2))
 
 
-def every(_: Instance) -> bool:
-    """No further hypothesis on the instance."""
-    return True
+#: No further hypothesis on the instance: the Domain's own default, so that the exhaustive
+#: engine recognises it and may use a claim's fast path (search.exhaustive.fast_path).
+every: Callable[[Instance], bool] = Domain((), (), (), 1).instance_ok
 
 
 def line_domain(
