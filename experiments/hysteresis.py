@@ -30,7 +30,7 @@ import random
 from fractions import Fraction
 from typing import Any
 
-from blank_traffic.spec import ModelError, jams, render
+from blank_traffic.spec import ModelError, render
 
 from .common import KINDS, branch, critical, frac, parameters
 
@@ -47,74 +47,102 @@ def check_protocol(name: str) -> str:
     return name
 
 
+def longest_jam_leader(sites: Any, vel: Any, q: int, length: int) -> int | None:
+    """The leader (rightmost site) of the longest jam of the ring, (e:jam-def1)-(e:jam-def2)
+    (ties: the jam whose first site is the smallest), or None when the ring has no jam.
+
+    An independent encoding of ``spec.jams`` for sorted particle arrays (velocities in
+    units 1/q), O(N) in numpy; tested against ``max(jams(x, "ring"), key=(m - n, -n))``:
+    on a ring with a hole a jam is a maximal run of particles at consecutive sites, each
+    with velocity < 1, the site before the run a hole, and the site after it then
+    satisfies |x_{m+1}| >= 1 by maximality."""
+    import numpy as np
+
+    n = len(sites)
+    if n in (0, length):  # a jam starts after a hole
+        return None
+    slow = vel < q
+    adjacent = (sites - np.roll(sites, 1)) % length == 1
+    breaks = ~(slow & adjacent)
+    if not breaks.any():
+        return None
+    order = np.roll(np.arange(n), -int(np.argmax(breaks)))
+    firsts = np.flatnonzero(breaks[order])
+    sizes = np.diff(np.append(firsts, n))
+    candidates = np.flatnonzero(slow[order][firsts])
+    if not len(candidates):
+        return None
+    starts = sites[order][firsts[candidates]]
+    best = candidates[np.lexsort((starts, -sizes[candidates]))[0]]
+    return int(sites[order][firsts[best] + sizes[best] - 1])
+
+
 class Sweep:
-    """The ring between measurements: sorted sites and velocities in units 1/q."""
+    """The ring between measurements: sorted sites and velocities in units 1/q, as int64
+    arrays, so that every protocol step costs O(N) in numpy rather than in Python."""
 
     def __init__(self, a: Fraction, v: Fraction, length: int) -> None:
+        import numpy as np
+
         self.a, self.v, self.length = a, v, length
         self.q = a.denominator * v.denominator
         self.vq = int(v * self.q)
-        self.sites: list[int] = []
-        self.vel: list[int] = []
-
-    def holes_after(self, k: int) -> int:
-        n = len(self.sites)
-        nxt = self.sites[(k + 1) % n] + (self.length if k + 1 == n else 0)
-        return nxt - self.sites[k] - 1
+        self.sites: Any = np.zeros(0, np.int64)
+        self.vel: Any = np.zeros(0, np.int64)
 
     def insert(self, site: int, velocity: int) -> None:
         """A particle at the hole ``site``; the particle behind is capped as A would."""
-        import bisect
+        import numpy as np
 
-        k = bisect.bisect_left(self.sites, site)
-        self.sites.insert(k, site)
-        self.vel.insert(k, velocity)
+        k = int(np.searchsorted(self.sites, site))
+        self.sites = np.insert(self.sites, k, site)
+        self.vel = np.insert(self.vel, k, velocity)
         n = len(self.sites)
         if n > 1:
             behind = (k - 1) % n
-            room = (site - self.sites[behind] - 1) % self.length
-            self.vel[behind] = min(self.vel[behind], room * self.q)
+            room = (site - int(self.sites[behind]) - 1) % self.length
+            self.vel[behind] = min(int(self.vel[behind]), room * self.q)
+
+    def remove(self, k: int) -> None:
+        import numpy as np
+
+        self.sites, self.vel = np.delete(self.sites, k), np.delete(self.vel, k)
 
     def add_gentle(self) -> None:
+        import numpy as np
+
         n = len(self.sites)
         if n == 0:
             start, run = 0, self.length
         else:
-            best = max(
-                range(n), key=lambda k: (self.holes_after(k), -((self.sites[k] + 1) % self.length))
-            )
-            start, run = (self.sites[best] + 1) % self.length, self.holes_after(best)
+            gaps = (np.roll(self.sites, -1) - self.sites - 1) % self.length
+            firsts = (self.sites + 1) % self.length
+            longest = np.flatnonzero(gaps == gaps.max())
+            best = int(longest[np.argmin(firsts[longest])])
+            start, run = int(firsts[best]), int(gaps[best])
         site = (start + (run - 1) // 2) % self.length
-        if n == 0:
-            room = self.length - 1
-        else:
-            ahead = next((s for s in self.sites if s > site), self.sites[0] + self.length)
-            room = ahead - site - 1
+        room = self.length - 1 if n == 0 else run - 1 - (run - 1) // 2
         self.insert(site, min(self.vq, room * self.q))
 
     def add_random(self, rng: random.Random) -> None:
-        taken = set(self.sites)
-        holes = [i for i in range(self.length) if i not in taken]
-        self.insert(rng.choice(holes), 0)
+        import numpy as np
+
+        free = np.ones(self.length, bool)
+        free[self.sites] = False
+        self.insert(int(rng.choice(np.flatnonzero(free))), 0)
 
     def remove_gentle(self) -> None:
-        config = self.config()
-        found = jams(config, "ring")
-        if found:
-            n, m = max(found, key=lambda jam: (jam[1] - jam[0], -jam[0]))
-            leader = m % self.length
-        else:
-            leader = self.sites[0]
-        k = self.sites.index(leader)
-        del self.sites[k], self.vel[k]
+        import numpy as np
+
+        leader = longest_jam_leader(self.sites, self.vel, self.q, self.length)
+        self.remove(0 if leader is None else int(np.searchsorted(self.sites, leader)))
 
     def remove_random(self, rng: random.Random) -> None:
-        k = rng.randrange(len(self.sites))
-        del self.sites[k], self.vel[k]
+        self.remove(rng.randrange(len(self.sites)))
 
     def config(self) -> tuple[Fraction, ...]:
         out = [Fraction(-1)] * self.length
-        for s, x in zip(self.sites, self.vel, strict=True):
+        for s, x in zip(self.sites.tolist(), self.vel.tolist(), strict=True):
             out[s] = Fraction(x, self.q)
         return tuple(out)
 
@@ -129,14 +157,10 @@ class Sweep:
         ring = impl.Ring.from_arrays(self.sites, self.vel, self.length, self.a, self.v, self.q)
         cycle = ring.cycle()
         ring.run(cycle.transient)
-        order = (ring.positions % self.length).argsort(kind="stable")
-        self.sites = (ring.positions % self.length)[order].tolist()
-        scale = self.q // ring.units.q if self.q % ring.units.q == 0 else None
-        velocities = ring.velocities[order].tolist()
-        if scale is None:
-            self.vel = [x * self.q // ring.units.q for x in velocities]
-        else:
-            self.vel = [x * scale for x in velocities]
+        sites = ring.positions % self.length
+        order = sites.argsort(kind="stable")
+        self.sites = sites[order]
+        self.vel = ring.velocities[order] * self.q // ring.units.q
         rho = Fraction(len(self.sites), self.length)
         speed = cycle.velocity
         record = {
