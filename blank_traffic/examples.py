@@ -15,6 +15,9 @@ from fractions import Fraction
 from math import ceil
 
 from blank_traffic import diagram, spec
+from blank_traffic.search import registry
+from blank_traffic.search.claims import Instance
+from blank_traffic.search.registry import BY_ID
 from blank_traffic.spec import HOLE, Config, ModelError
 from blank_traffic.spec.jams import basin_by_equation
 
@@ -312,6 +315,115 @@ EXAMPLES: tuple[Example, ...] = (
         HALF,
         "num-part",
         erratum="E12",
+    ),
+    Example(
+        "e13-life-cond",
+        "E13",
+        "E13: (eq:life-cond) is not 'satisfied automatically' after one step",
+        "once we have found the solution to the system (eq:life-time-h), (eq:life-cond) then for "
+        "all subsequent time steps the inequalities (eq:life-cond) will be satisfied "
+        "automatically, since the particles immediately preceding the BA cannot outstrip the "
+        "left boundary of the BA which is moving with the velocity 1.",
+        "0 . 0",
+        HALF,
+        "life-cond",
+        jam=(2, 2),
+        erratum="E13",
+        note="the particle at site 0 does not outstrip the boundary, but it accelerates: "
+        "(eq:life-cond) bounds velocities, not positions",
+    ),
+    Example(
+        "e14-ba-shift",
+        "E14",
+        "E14: the printed BA: not 'shifted by 1', W not 'decreases by 1'",
+        "the left boundary of the BA is shifted by 1 position to the right, and the resulting "
+        "segment x[k', m'] is again the BA of the remaining part ... since after each iteration "
+        "of the map T the weight of the BA decreases by 1",
+        "0 . 0",
+        HALF,
+        "ba-moves",
+        jam=(2, 2),
+        erratum="E14",
+        note="rows from site -1, brackets around BA(J(t)) by Theorem 2.1 as printed; the "
+        "paper's row t = 1 is its boundary moved one site right (E7.3, Fig. 4, at its smallest)",
+    ),
+    Example(
+        "e15-one-change",
+        "E15",
+        "E15: 'only one such change at a time', read strictly, fails",
+        "leading particles are becoming free and some new particles are joining the jam coming "
+        "from behind. However, only one such change at a time might happen, and, in particular, "
+        "a jam cannot split into several new jams.",
+        "a . 0",
+        "1/3",
+        "one-change",
+        jam=(2, 2),
+        erratum="E15",
+        note="read as 'at most the leader leaves and at most one particle joins per step' the "
+        "sentence holds here; read strictly, 'never both in one step', it fails",
+    ),
+    Example(
+        "e16-full-ring",
+        "E16",
+        "E16: Lemma 3.6 at density 1: the full ring has no jam",
+        "The assumption in Lemma 3.3 that the configuration x is ultimately jammed ... is always "
+        "satisfied if (ineq:vel-low) rho_-(x) > gamma_2 := (1 + v)^{-1}.",
+        "0",
+        HALF,
+        "full-ring",
+        boundary="ring",
+        erratum="E16",
+        note="a jam needs a hole at n - 1 (e:jam-def2); the velocity is still the lower "
+        "branch's 0, so Theorem 3.1 (d) holds there",
+    ),
+    Example(
+        "e17-constants",
+        "E17",
+        "E17: Theorem 4.2's A, B: a ring within A sites of x flows freely",
+        "Choose positive integers N, M large enough such that gamma_1 < M/(N+M) < gamma_2 and "
+        "consider a spatially periodic configuration x whose main period x[1, N+M] consists of "
+        "N consecutive holes and M consecutive particles having zero velocities ... A := "
+        "[((w+1) rho - 1)/(w - 1) B] and choosing B := 2k(N+M) ... if a configuration y "
+        "differs from x at most at A sites in any segment of length B then y is also regular",
+        ". . . 0 0 . . . 0 0",
+        "1/3",
+        "constants",
+        boundary="ring",
+        erratum="E17",
+        note="the input is the block configuration x (k = 1, B = 10 sites); the exhaustive "
+        "search for the minimal counterexample, blank-traffic search thm-4.2 --max-sites 10 "
+        "--a 1/3, takes about 2 s, so it is not run here: its answer is replayed by the spec",
+    ),
+    Example(
+        "e30-free-density",
+        "E30",
+        "E30: the free ring of Theorem 3.1's proof has density ~ gamma/2",
+        "a space periodic configuration x with the space period of length 2l in which only even "
+        "sites 0, 2, ..., [2 l gamma] are occupied by particles with velocity 1 ... the density "
+        "of this configuration rho(x) = [2 l gamma]/(2 l) -> gamma",
+        "l = 4, gamma = 3/8",
+        HALF,
+        "free-density",
+        boundary="ring",
+        erratum="E30",
+        note="the input is the recipe's l and gamma; the fix, spec.constructions.free, places "
+        "[2 l gamma] particles on the even sites 0, 2, ..., 2([2 l gamma] - 1)",
+    ),
+    Example(
+        "e31-block",
+        "E31",
+        "E31: Theorem 4.2's block just above gamma_1 ends free, not jammed",
+        "Choose positive integers N, M large enough such that gamma_1 < M/(N + M) < gamma_2 and "
+        "consider a spatially periodic configuration x whose main period x[1, N + M] consists "
+        "of N consecutive holes and M consecutive particles having zero velocities. ... this "
+        "configuration evidently satisfies the conditions of Lemma 3.3",
+        "00...",
+        HALF,
+        "block",
+        boundary="ring",
+        erratum="E31",
+        note="the block ends on the lower branch exactly when N <= w (M - 1); N = w M - 1 is a "
+        "witness for every M, so 'large enough' does not help",
     ),
 )
 
@@ -635,6 +747,375 @@ def compute_num_part(e: Example) -> Result:
     return result
 
 
+# --- the errata found by the search and the experiments (E13-E17, E30-E31) ----------------
+
+
+def instance(e: Example, text: str | None = None, a: str | None = None) -> Instance:
+    """The example (or ``text`` at ``a``) as an instance of the search registry's claims."""
+    acc = Fraction(e.a if a is None else a)
+    x = spec.parse(e.text if text is None else text, acc)
+    return Instance(x, acc, Fraction(e.v), e.boundary, e.jam)
+
+
+def yes_no(holds: bool) -> str:
+    return "yes" if holds else "no"
+
+
+def minimal_counterexample(claim: str, max_sites: int, a: str | None = None) -> str:
+    """The exhaustive engine's answer for ``claim`` on instances of at most ``max_sites``
+    sites, at ``a`` or the claim's own values of a (blank-traffic search CLAIM --max-sites N
+    [--a A]): the minimal counterexample and the count searched, or the domain searched."""
+    from blank_traffic.search import engines
+    from blank_traffic.search.cli import describe_instance
+
+    a_values = None if a is None else [Fraction(a)]
+    result = engines.run(BY_ID[claim], "exhaustive", max_sites=max_sites, a_values=a_values)
+    if result.counterexample is None:
+        return f"no counterexample in {result.domain}"
+    return f"{describe_instance(result.counterexample)}; {result.instances} instances searched"
+
+
+def compute_life_cond(e: Example) -> Result:
+    """E13: the printed basin of J(0), then (eq:life-cond) at its boundary moved by t = 1."""
+    assert e.jam is not None
+    x, acc = config(e), Fraction(e.a)
+    n, m = e.jam
+    k, w_ba = theorem_weight(x, n, m, e.a, "printed")
+    assert k is not None
+    look_back = spec.BASIN_CONDITIONS["printed"].look_back
+    assert look_back is not None
+    (x1, (n1, m1)) = list(spec.jam_history(x, n, m, e.a, e.v, 2))[1]
+    moved = k + 1  # "moving with the velocity 1"
+    k1 = basin_by_equation(x1, n1, m1, acc, look_back)
+    result = Result()
+    result.facts += [
+        ("BA(J) by Theorem 2.1 as printed", "", k_text(k, m)),
+        (
+            f"(eq:life-time-h) at k = {k}: N_h(x[{k}, {m}]) + 1 = W(x[{k}, {m}])",
+            "",
+            f"{spec.n_holes(x, k, m)} + 1 = {spec.weight(x, k, m, e.a)}",
+        ),
+        (
+            "tau(J) = W(BA(J)) (Theorem 2.1 holds for J)",
+            str(w_ba),
+            str(spec.lifetime(x, n, m, e.a, e.v)),
+        ),
+        ("x(1) = T x, J(1)", "", f"{spec.render(x1, e.a)}, x[{n1}, {m1}]"),
+        (
+            f"(eq:life-cond) at t = 1, k + 1 = {moved}: x_{moved - 1} < 1 - a, "
+            f"x_{moved - 2} < 1 - 2a",
+            "",
+            f"x_{moved - 1} = {registry.at(x1, moved - 1)}, 1 - a = {1 - acc}; "
+            f"x_{moved - 2} = {registry.at(x1, moved - 2)}, 1 - 2a = {1 - 2 * acc}",
+        ),
+        (
+            f"the printed algorithm at t = 1 accepts k + 1 = {moved}",
+            "yes",
+            yes_no(k1 == moved) + ("" if k1 == moved else f": it returns {k_text(k1, m1)}"),
+        ),
+        (
+            "(eq:life-cond) holds at every t of the jam's life (claim life-cond-automatic)",
+            "yes",
+            yes_no(BY_ID["life-cond-automatic"].holds(instance(e))),
+        ),
+        (
+            "the exhaustive engine's minimal counterexample (at most 3 sites)",
+            "",
+            minimal_counterexample("life-cond-automatic", 3),
+        ),
+    ]
+    return result
+
+
+def bracketed(state: Config, a: str, k: int | None, m: int, lead: int) -> str:
+    """A row from site -lead with BA = x[k, m] in brackets (the left tail: from site -lead)."""
+    shifted = (HOLE,) * lead + tuple(state)
+    first = 0 if k is None else max(0, k + lead)
+    cells = diagram.tokens(shifted, Fraction(a), len(shifted))
+    return diagram.join(cells, True, {first: "["}, {m + lead: "]"})
+
+
+def compute_ba_moves(e: Example) -> Result:
+    """E14: BA(J(0)), BA(J(1)) by the printed theorem against "shifted by 1" and "decreases
+    by 1"; the corrected basin's weight; the engine's minimal witness at a = 1/3."""
+    assert e.jam is not None
+    lead = 1  # the printed basin of J(1) starts left of the window
+    x = config(e)
+    (x0, (n0, m0)), (x1, (n1, m1)) = list(spec.jam_history(x, *e.jam, e.a, e.v, 2))[:2]
+    k0, w0 = theorem_weight(x0, n0, m0, e.a, "printed")
+    k1, w1 = theorem_weight(x1, n1, m1, e.a, "printed")
+    assert k0 is not None
+    kc0, c0 = theorem_weight(x0, n0, m0, e.a, "corrected")
+    kc1, c1 = theorem_weight(x1, n1, m1, e.a, "corrected")
+    paper = (bracketed(x0, e.a, k0, m0, lead), bracketed(x1, e.a, k0 + 1, m1, lead))
+    rows = (bracketed(x0, e.a, k0, m0, lead), bracketed(x1, e.a, k1, m1, lead))
+    result = Result(paper, rows, spec_heading="the spec (Theorem 2.1 as printed)")
+    inst = instance(e)
+    third = instance(e, a="1/3")
+    (y0, j0), (y1, j1) = registry.history(third, 1)[:2]
+    t0 = registry.basin_weight(y0, *j0, third.a, "printed")
+    t1 = registry.basin_weight(y1, *j1, third.a, "printed")
+    result.facts += [
+        ("BA(J(0)) by Theorem 2.1 as printed, W", "", f"{k_text(k0, m0)}, W = {w0}"),
+        ("tau(J) = W(BA(J))", str(w0), str(spec.lifetime(x, *e.jam, e.a, e.v))),
+        (f"BA(J(1)) (J(1) = x[{n1}, {m1}])", k_text(k0 + 1, m1), k_text(k1, m1)),
+        ("W(BA(J(1))) = W(BA(J(0))) - 1", str(w0 - 1), str(w1)),
+        (
+            "claims ba-shift:printed, ba-weight:printed hold",
+            "yes, yes",
+            f"{yes_no(BY_ID['ba-shift:printed'].holds(inst))}, "
+            f"{yes_no(BY_ID['ba-weight:printed'].holds(inst))}",
+        ),
+        (
+            "the corrected basin (E7): W at t = 0, 1 (decreases by 1)",
+            f"{c0}, {c0 - 1}",
+            f"{c0}, {c1}",
+        ),
+        (
+            "the corrected BA(J(0)), BA(J(1)): left ends are particles, not shifted by 1",
+            "",
+            f"{k_text(kc0, m0)}, {k_text(kc1, m1)}",
+        ),
+        (
+            "at a = 1/3, the engine's minimal witness: W(BA) at t = 0, 1 as printed",
+            f"{t0}, {t0 - 1}",
+            f"{t0}, {t1}",
+        ),
+        (
+            "the exhaustive engine's minimal counterexample to ba-shift:printed",
+            "",
+            minimal_counterexample("ba-shift:printed", 3),
+        ),
+        (
+            "the exhaustive engine's minimal counterexample to ba-weight:printed",
+            "",
+            minimal_counterexample("ba-weight:printed", 3),
+        ),
+    ]
+    return result
+
+
+def compute_one_change(e: Example) -> Result:
+    """E15: J(t) step by step; the steps where the leader leaves and a particle joins."""
+    assert e.jam is not None
+    inst = instance(e)
+    hist = registry.history(inst)
+    sites = [i for i, xi in enumerate(inst.config) if xi >= 0]  # rank -> initial site
+    rows = []
+    for state, (n, m) in hist:
+        opening, closing = diagram.marks(state, [{"n": n, "m": m}], None)
+        rows.append(diagram.join(diagram.tokens(state, inst.a, len(state)), True, opening, closing))
+    both = []
+    for t, ((s0, j0), (s1, j1)) in enumerate(zip(hist, hist[1:], strict=False)):
+        before, after = registry.members(s0, j0), registry.members(s1, j1)
+        left, joined = before - after, after - before
+        if left and joined:
+            both.append(
+                f"t = {t} -> {t + 1}: the particle from site {sites[max(left)]} leaves, the "
+                f"one from site {sites[min(joined)]} joins (J({t + 1}) = x[{j1[0]}, {j1[1]}])"
+            )
+    result = Result()
+    result.facts += [
+        ("x(t) with J(t) in parentheses, while J lives", "", ", ".join(rows)),
+        ("steps in which the leader leaves and a particle joins", "none", "; ".join(both)),
+        (
+            "claim jam-one-change:strict (never both in one step) holds",
+            "yes",
+            yes_no(BY_ID["jam-one-change:strict"].holds(inst)),
+        ),
+        (
+            "claim jam-one-change (at most the leader leaves, at most one joins) holds",
+            "yes",
+            yes_no(BY_ID["jam-one-change"].holds(inst)),
+        ),
+        (
+            "the exhaustive engine's minimal counterexample to the strict reading",
+            "",
+            minimal_counterexample("jam-one-change:strict", 3),
+        ),
+    ]
+    return result
+
+
+def compute_full_ring(e: Example) -> Result:
+    """E16: rho = 1 > gamma_2, yet no jam; the lemma on rings with a hole."""
+    inst = instance(e)
+    x = inst.config
+    rho, g2 = spec.density(x), spec.gamma2(e.v)
+    result = Result()
+    result.facts += [
+        ("rho(x) > gamma_2 (ineq:vel-low)", "", f"{rho} > {g2}: {yes_no(rho > g2)}"),
+        ("jams (e:jam-def1)-(e:jam-def2) on the ring", "", str(list(spec.jams(x, "ring")))),
+        ("ultimately jammed (Lemma 3.6)", "yes", yes_no(registry.ultimately_jammed(inst))),
+        (
+            "V(x) on the lower branch (1/rho - 1)/w (Theorem 3.1 (d))",
+            str(registry.lower_branch(inst)),
+            str(spec.time_average_velocity(x, e.a, e.v)),
+        ),
+        (
+            "claim nec-in-many-jams, on rings with at least one hole",
+            "",
+            minimal_counterexample("nec-in-many-jams", 5, e.a),
+        ),
+    ]
+    return result
+
+
+#: E17: the entry's smallest case (two sites of the block changed) and the engine's minimal
+#: counterexample (three), both on the ring of B = 10 sites at a = 1/3.
+E17_PERTURBED = ". . . 0 0 . . . . ."
+E17_ENGINE = ". . . . . . . . . 0"
+E17_EVIDENTLY = (". . . 0 0", HALF)  # finding 1: N = 3, M = 2 at a = 1/2
+
+
+def compute_constants(e: Example) -> Result:
+    """E17: the block x, its constants A, B (k = 1), and rings y within A sites of x."""
+    inst = instance(e)
+    x, acc = inst.config, inst.a
+    rho = spec.density(x)
+    holes, particles, big_a = registry.stability_centres(acc, inst.v, len(x))[0]
+    assert registry.block(holes, particles, 2) == x, "the input is the block of the proof"
+    result = Result()
+    result.facts += [
+        (
+            "N, M, rho, gamma_1 < rho < gamma_2",
+            "",
+            f"N = {holes}, M = {particles}, rho = {rho}, "
+            f"{spec.gamma1(acc, inst.v)} < {rho} < {spec.gamma2(inst.v)}",
+        ),
+        (
+            "B = 2k(N + M) (k = 1), A = [((w+1) rho - 1)/(w - 1) B]",
+            "",
+            f"B = {len(x)}, A = {registry.stability_constants(rho, acc, len(x))} "
+            f"(w = {spec.w(0, acc)})",
+        ),
+        (
+            "x ultimately jammed, V(x)",
+            f"yes, {registry.lower_branch(inst)}",
+            f"{yes_no(registry.ultimately_jammed(inst))}, "
+            f"{spec.time_average_velocity(x, acc, inst.v)}",
+        ),
+    ]
+    for name, text in (("the entry's y", E17_PERTURBED), ("the engine's minimal y", E17_ENGINE)):
+        y = instance(e, text)
+        changed = sum(p != q for p, q in zip(x, y.config, strict=True))
+        result.facts += [
+            (
+                f"{name} = {text}: sites changed (<= A), rho(y) against gamma_1",
+                "",
+                f"{changed} <= {big_a}: {yes_no(changed <= big_a)}; "
+                f"rho(y) = {spec.density(y.config)}, gamma_1 = {spec.gamma1(acc, inst.v)}",
+            ),
+            (
+                f"{name} ultimately jammed (claim thm-4.2), V(y)",
+                "yes",
+                f"{yes_no(BY_ID['thm-4.2'].holds(y))}, "
+                f"V = {spec.time_average_velocity(y.config, acc, inst.v)}",
+            ),
+        ]
+    text, a = E17_EVIDENTLY
+    small = instance(e, text, a)
+    result.facts.append(
+        (
+            f"finding 1: the block {text} at a = {a} (N = 3, M = 2) 'evidently' ultimately "
+            "jammed, V",
+            f"yes, {registry.lower_branch(small)}",
+            f"{yes_no(registry.ultimately_jammed(small))}, "
+            f"{spec.time_average_velocity(small.config, small.a, small.v)}",
+        )
+    )
+    return result
+
+
+#: E30: the entry's witness (l, gamma) and its second instance.
+E30_CASES = ((4, Fraction(3, 8)), (100, Fraction(2, 5)))
+
+
+def printed_free(ell: int, gamma: Fraction) -> Config:
+    """The proof of Theorem 3.1's recipe as printed: velocity 1 at the even sites
+    0, 2, ..., [2 l gamma] of the period 2 l, holes elsewhere (the paper's reading)."""
+    top = int(2 * ell * gamma)
+    return tuple(Fraction(1) if i % 2 == 0 and i <= top else HOLE for i in range(2 * ell))
+
+
+def compute_free_density(e: Example) -> Result:
+    """E30: the density the proof states, [2 l gamma]/(2 l), against the recipe's own."""
+    from blank_traffic.spec.constructions import free
+
+    result = Result()
+    for ell, gamma in E30_CASES:
+        x = printed_free(ell, gamma)
+        top = int(2 * ell * gamma)
+        sites = [i for i, xi in enumerate(x) if xi >= 0]
+        listed = ", ".join(map(str, sites)) if len(sites) <= 3 else f"0, 2, ..., {sites[-1]}"
+        shown = spec.render(x, e.a) if len(x) <= 16 else f"a ring of {len(x)} sites"
+        result.facts += [
+            (
+                f"l = {ell}, gamma = {gamma}: [2 l gamma], the occupied even sites",
+                "",
+                f"{top}; {len(sites)} sites {listed} ({shown})",
+            ),
+            (
+                f"l = {ell}, gamma = {gamma}: rho(x) = [2 l gamma]/(2 l)",
+                str(Fraction(top, 2 * ell)),
+                str(spec.density(x)),
+            ),
+        ]
+    ell, gamma = E30_CASES[0]
+    fixed = free(Fraction(int(2 * ell * gamma), 2 * ell), 2 * ell)
+    result.facts.append(
+        (
+            f"the fix (spec.constructions.free) at l = {ell}: x, rho, V",
+            "",
+            f"{spec.render(fixed, e.a)}, {spec.density(fixed)}, "
+            f"{spec.time_average_velocity(fixed, e.a, e.v)}",
+        )
+    )
+    return result
+
+
+#: E31: N = w M - 1 for these M (the witness for every M), and the band of N for M = 3.
+E31_MS = (2, 3, 4, 5, 6)
+
+
+def compute_block(e: Example) -> Result:
+    """E31: the block x of M particles at rest and N holes with gamma_1 < rho < gamma_2:
+    ultimately jammed (the paper) or free; N = w M - 1 for several M."""
+    from blank_traffic.spec.constructions import jammed
+
+    inst = instance(e)
+    x, acc = inst.config, inst.a
+    rho, ww = spec.density(x), spec.w(0, acc)
+    assert jammed(rho, len(x)) == x, "the input is the block of the proof"
+    g1, g2 = spec.gamma1(acc, inst.v), spec.gamma2(inst.v)
+    result = Result()
+    result.facts += [
+        (
+            "rho = M/(N + M) in (gamma_1, gamma_2)",
+            "",
+            f"{rho} in ({g1}, {g2}): {yes_no(g1 < rho < g2)}",
+        ),
+        (
+            "ultimately jammed (Lemma 3.3's condition)",
+            "yes",
+            yes_no(registry.ultimately_jammed(inst)),
+        ),
+        (
+            "V(x): the lower branch (1/rho - 1)/w (Lemma 3.3)",
+            str(registry.lower_branch(inst)),
+            str(spec.time_average_velocity(x, acc, inst.v)),
+        ),
+    ]
+    paper, computed = [], []
+    for m_ in E31_MS:
+        size = ww * m_ - 1 + m_
+        block = Instance(jammed(Fraction(m_, size), size), acc, inst.v, "ring")
+        paper.append(f"M = {m_}: {registry.lower_branch(block)}")
+        computed.append(f"M = {m_}: {spec.time_average_velocity(block.config, acc, inst.v)}")
+    result.facts.append(("V of the block with N = w M - 1", ", ".join(paper), ", ".join(computed)))
+    return result
+
+
 COMPUTE: dict[str, Callable[[Example], Result]] = {
     "orbit": compute_orbit,
     "signed": compute_signed,
@@ -648,6 +1129,13 @@ COMPUTE: dict[str, Callable[[Example], Result]] = {
     "gap": compute_gap,
     "count": compute_count,
     "num-part": compute_num_part,
+    "life-cond": compute_life_cond,
+    "ba-moves": compute_ba_moves,
+    "one-change": compute_one_change,
+    "full-ring": compute_full_ring,
+    "constants": compute_constants,
+    "free-density": compute_free_density,
+    "block": compute_block,
 }
 
 
