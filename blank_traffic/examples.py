@@ -4,7 +4,10 @@ and names the erratum (docs/ERRATA.md) where the two differ.
 
 ``blank-traffic examples`` lists them; ``blank-traffic examples NAME`` shows one.  Every
 number on the spec's side comes from ``blank_traffic.spec`` (Theorem 2.1's basins through
-``blank_traffic.diagram.basin``, the one call site of the theorem).
+``blank_traffic.diagram.basin``, the one call site of the theorem); the witnesses found by the
+search (E13-E17) and the experiments (E30-E31) are also decided by the claims of
+``blank_traffic.search.registry`` and, where the minimal counterexample takes well under a
+second to find, by its exhaustive engine.
 """
 
 from __future__ import annotations
@@ -775,6 +778,17 @@ def minimal_counterexample(claim: str, max_sites: int, a: str | None = None) -> 
     return f"{describe_instance(result.counterexample)}; {result.instances} instances searched"
 
 
+def life_cond_values(x: Config, k: int, acc: Fraction, t: int) -> tuple[str, str, str]:
+    """The two sides of (eq:life-cond) x_{k-i} < 1 - i a, i = 1, 2, at the boundary k of
+    x(t): the values only; the printed algorithm (spec) and the claim decide."""
+    sides = "; ".join(
+        f"x_{k - i} = {registry.at(x, k - i)}, 1 - {i if i > 1 else ''}a = {1 - i * acc}"
+        for i in (1, 2)
+    )
+    what = f"(eq:life-cond) at t = {t}, k{' + 1' if t else ''} = {k}: x_{k - 1} < 1 - a, "
+    return (what + f"x_{k - 2} < 1 - 2a", "", sides)
+
+
 def compute_life_cond(e: Example) -> Result:
     """E13: the printed basin of J(0), then (eq:life-cond) at its boundary moved by t = 1."""
     assert e.jam is not None
@@ -800,14 +814,9 @@ def compute_life_cond(e: Example) -> Result:
             str(w_ba),
             str(spec.lifetime(x, n, m, e.a, e.v)),
         ),
+        life_cond_values(x, k, acc, 0),
         ("x(1) = T x, J(1)", "", f"{spec.render(x1, e.a)}, x[{n1}, {m1}]"),
-        (
-            f"(eq:life-cond) at t = 1, k + 1 = {moved}: x_{moved - 1} < 1 - a, "
-            f"x_{moved - 2} < 1 - 2a",
-            "",
-            f"x_{moved - 1} = {registry.at(x1, moved - 1)}, 1 - a = {1 - acc}; "
-            f"x_{moved - 2} = {registry.at(x1, moved - 2)}, 1 - 2a = {1 - 2 * acc}",
-        ),
+        life_cond_values(x1, moved, acc, 1),
         (
             f"the printed algorithm at t = 1 accepts k + 1 = {moved}",
             "yes",
