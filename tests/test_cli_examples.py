@@ -320,3 +320,17 @@ def test_show_an_agreeing_example(capsys: pytest.CaptureFixture[str]) -> None:
     out = capsys.readouterr().out
     assert out.rstrip().endswith("the paper and the spec agree.")
     assert "01..1. -> a.1..0 -> 1..1.0 -> .1..0a" in out
+
+
+def test_the_readme_session_lists_the_examples_as_they_print() -> None:
+    """The README's first session: each example line it shows is a line of the listing, in
+    the listing's order, the last erratum example included."""
+    readme = (Path(__file__).parent.parent / "README.md").read_text()
+    session = readme.split("$ blank-traffic examples  ", 1)[1].split("\n$ ", 1)[0]
+    names = tuple(BY_NAME)
+    shown = [line for line in session.splitlines() if line.startswith(names)]
+    lines = listing()
+    assert shown and all(line in lines for line in shown), shown
+    assert [lines.index(line) for line in shown] == sorted(lines.index(line) for line in shown)
+    assert shown[-1].startswith(EXAMPLES[-1].name)
+    assert lines[-1] in session
