@@ -334,3 +334,16 @@ def test_the_readme_session_lists_the_examples_as_they_print() -> None:
     assert [lines.index(line) for line in shown] == sorted(lines.index(line) for line in shown)
     assert shown[-1].startswith(EXAMPLES[-1].name)
     assert lines[-1] in session
+
+
+def test_e17_engine_witness_is_what_the_engine_finds() -> None:
+    """e17-constants replays the exhaustive engine's minimal counterexample without running
+    the search (about 2 s); here the search runs once and must return exactly that ring."""
+    from blank_traffic.examples import E17_ENGINE
+    from blank_traffic.search import engines
+    from blank_traffic.search.registry import BY_ID
+
+    result = engines.run(BY_ID["thm-4.2"], "exhaustive", max_sites=10, a_values=[Fraction(1, 3)])
+    assert result.counterexample is not None
+    assert result.counterexample.config == spec.parse(E17_ENGINE, "1/3")
+    assert result.counterexample.boundary == "ring"
