@@ -339,9 +339,10 @@ def test_the_readme_session_lists_the_examples_as_they_print() -> None:
 def test_e17_engine_witness_is_what_the_engine_finds() -> None:
     """e17-constants replays the exhaustive engine's minimal counterexample without running
     the search (about 2 s); here the search runs once and must return exactly that ring."""
-    from blank_traffic.examples import E17_ENGINE
     from blank_traffic.search import engines
     from blank_traffic.search.registry import BY_ID
+
+    from blank_traffic.examples import E17_ENGINE
 
     result = engines.run(BY_ID["thm-4.2"], "exhaustive", max_sites=10, a_values=[Fraction(1, 3)])
     assert result.counterexample is not None
