@@ -1085,6 +1085,7 @@ def compute_free_density(e: Example) -> Result:
 
 #: E31: N = w M - 1 for these M (the witness for every M), and the band of N for M = 3.
 E31_MS = (2, 3, 4, 5, 6)
+E31_BAND_M = 4
 
 
 def compute_block(e: Example) -> Result:
@@ -1122,6 +1123,23 @@ def compute_block(e: Example) -> Result:
         paper.append(f"M = {m_}: {registry.lower_branch(block)}")
         computed.append(f"M = {m_}: {spec.time_average_velocity(block.config, acc, inst.v)}")
     result.facts.append(("V of the block with N = w M - 1", ", ".join(paper), ", ".join(computed)))
+    paper, computed = [], []
+    for holes in range(1, ww * E31_BAND_M + 1):
+        size = holes + E31_BAND_M
+        rho_n = Fraction(E31_BAND_M, size)
+        if not g1 < rho_n < g2:
+            continue
+        block = Instance(jammed(rho_n, size), acc, inst.v, "ring")
+        paper.append(f"N = {holes}: {registry.lower_branch(block)}")
+        computed.append(f"N = {holes}: {spec.time_average_velocity(block.config, acc, inst.v)}")
+    result.facts.append(
+        (
+            f"V of the block with M = {E31_BAND_M}, every N with gamma_1 < rho < gamma_2 "
+            f"(w (M - 1) = {ww * (E31_BAND_M - 1)})",
+            ", ".join(paper),
+            ", ".join(computed),
+        )
+    )
     return result
 
 

@@ -192,6 +192,13 @@ RECORDED = [
     ("e31-block", "rho = M/(N + M) in (gamma_1, gamma_2)", "", "2/5 in (1/3, 1/2): yes"),
     ("e31-block", "ultimately jammed", "yes", "no"),
     ("e31-block", "V(x): the lower branch", "3/4", "1"),
+    # E31's law: the lower branch exactly when N <= w (M - 1); M = 4, w = 2: N <= 6
+    (
+        "e31-block",
+        "V of the block with M = 4",
+        "N = 5: 5/8, N = 6: 3/4, N = 7: 7/8",
+        "N = 5: 5/8, N = 6: 3/4, N = 7: 1",
+    ),
 ]
 
 
@@ -216,7 +223,7 @@ DIFFERS = {
     "e16-full-ring": {"ultimately jammed"},
     "e17-constants": {"the entry's y ultimately", "the engine's minimal y ultimately", "finding 1"},
     "e30-free-density": {"l = 4, gamma = 3/8: rho", "l = 100, gamma = 2/5: rho"},
-    "e31-block": {"ultimately jammed", "V(x)", "V of the block with N = w M - 1"},
+    "e31-block": {"ultimately jammed", "V(x)", "V of the block with"},
 }
 
 
