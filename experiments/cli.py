@@ -14,6 +14,10 @@ from blank_traffic.spec import ModelError
 
 PICTURES_HINT = "pictures need matplotlib: pip install 'blank-traffic[plot]'"
 
+#: Default of --max-work: estimated site-steps (sites x steps, summed over the rings) an
+#: experiment may take before it is refused unstarted (minutes compiled).
+MAX_WORK = 10**12
+
 
 def add_outputs(parser: argparse.ArgumentParser, name: str) -> None:
     parser.add_argument("--png", metavar="FILE", help="write the picture as PNG")
@@ -63,21 +67,82 @@ def write_outputs(args: argparse.Namespace, data: dict[str, Any], draw: Any) -> 
         draw(data, path)
 
 
-def positive_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {value}")
-    return value
+def count(name: str, least: int = 1) -> Any:
+    """An argparse type: a whole number >= ``least`` read by the one integer parser of the
+    command line (``blank_traffic.cli.whole``: ASCII digits, no sign, underscore or
+    Unicode digit, or a power of ten like 1e12), the message naming ``name``."""
+
+    def read(text: str) -> int:
+        from blank_traffic.cli import whole
+
+        value: int = whole(name)(text)
+        if value < least:
+            raise argparse.ArgumentTypeError(
+                f"{name} must be a whole number >= {least}, got {value}"
+            )
+        return value
+
+    read.__name__ = "whole"
+    return read
+
+
+def add_work_limit(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--max-work",
+        type=count("--max-work"),
+        default=MAX_WORK,
+        metavar="N",
+        help="refuse, before it starts, a run estimated at more than N site-steps: each ring "
+        "of L sites counted as L (L + ceil(v/a)) site-steps, its way to the periodic regime "
+        "(default 10^12)",
+    )
+
+
+def ring_work(length: int, a: Any, v: Any) -> int:
+    """The estimate of one ring: L sites through L + ceil(v/a) steps (a lap, and the
+    acceleration of a particle from rest to v)."""
+    return length * (length + -(-v // a))
+
+
+def check_work(need: int, what: str, limit: int, at_least: bool = False) -> None:
+    """The refusal of a run estimated at ``need`` (``at_least``: at least ``need``)
+    site-steps beyond ``--max-work``."""
+    from blank_traffic.spec.limits import count_text
+
+    if need > limit:
+        raise ModelError(
+            f"{what} is estimated at {'over ' if at_least else ''}{count_text(need)} "
+            "site-steps, more than --max-work "
+            f"{count_text(limit)}; ask for less, or pass a larger --max-work"
+        )
+
+
+def atlas_work(a: Any, v: Any, max_length: int, limit: int) -> int:
+    """The estimate of an atlas, summed until it passes ``limit`` (so it is cheap for any
+    --max-length): for each L the admissible rings with a particle at site 0 (at least one
+    per rotation class; velocities k / q_a with k <= min(v q_a, gap q_a - 1)), each
+    ``ring_work``."""
+    qa = a.denominator
+    top = v * qa // 1
+
+    def choices(gap: int) -> int:
+        return int(min(top, (gap + 1) * qa - 1)) + 1
+
+    rings = [1]  # rings[n]: particle at 0, sites 0..n-1, the next particle at site n
+    total = 0
+    for length in range(1, max_length + 1):
+        rings.append(sum(choices(s - 1) * rings[length - s] for s in range(1, length + 1)))
+        total += rings[length] * ring_work(length, a, v)
+        if total > limit:
+            break
+    return total
 
 
 def cmd_fd(args: argparse.Namespace) -> int:
     from blank_traffic import plot
 
     from .common import load, parameters, parse_densities, ring_count
-    from .fd import check_starts, fundamental_diagram_experiment
+    from .fd import RANDOM_FAMILIES, check_starts, fundamental_diagram_experiment
 
     check_outputs(args)
     if args.source is not None:
@@ -86,6 +151,8 @@ def cmd_fd(args: argparse.Namespace) -> int:
         a, v = parameters(args.a, args.v)
         densities = parse_densities(args.densities)
         starts = check_starts(args.starts, v)
+        rings = len(densities) * sum(args.seeds if s in RANDOM_FAMILIES else 1 for s in starts)
+        check_work(rings * ring_work(args.length, a, v), f"fd: {rings} rings", args.max_work)
         for rho in densities:
             ring_count(rho, args.length)
         data = fundamental_diagram_experiment(
@@ -124,7 +191,7 @@ def register_fd(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--a", default="1/2", help="acceleration a, e.g. 1/2 (default 1/2)")
     parser.add_argument("--v", default="1", help="maximal velocity v (default 1)")
-    parser.add_argument("--length", type=positive_int, default=1000, help="ring length L")
+    parser.add_argument("--length", type=count("--length"), default=1000, help="ring length L")
     parser.add_argument(
         "--densities",
         default="0.02:0.98:0.02",
@@ -138,9 +205,12 @@ def register_fd(parser: argparse.ArgumentParser) -> None:
         "(default free,jammed,random,perturbed)",
     )
     parser.add_argument(
-        "--seeds", type=positive_int, default=1, help="rings per density of each random start"
+        "--seeds", type=count("--seeds"), default=1, help="rings per density of each random start"
     )
-    parser.add_argument("--seed", type=int, default=0, help="first seed of the random starts")
+    parser.add_argument(
+        "--seed", type=count("--seed", 0), default=0, help="first seed of the random starts"
+    )
+    add_work_limit(parser)
     add_outputs(parser, "fd")
     parser.set_defaults(run=cmd_fd)
 
@@ -159,7 +229,11 @@ def cmd_hysteresis(args: argparse.Namespace) -> int:
         protocol = check_protocol(args.protocol)
         if args.length < 3:
             raise ModelError(f"--length must be at least 3 for a loop, got {args.length}")
-        seeds = [args.seed + k for k in range(args.seeds)]
+        loops = args.seeds if protocol == "random" else 1
+        rings = loops * (2 * args.length - 3)  # up to L - 1 particles and back to one
+        need = rings * ring_work(args.length, a, v)
+        check_work(need, f"hysteresis: {loops} loops of {2 * args.length - 3} rings", args.max_work)
+        seeds = [args.seed + k for k in range(loops)]
         data = hysteresis_experiment(a, v, args.length, protocol, seeds, args.scheduler)
     write_outputs(args, data, plot.loop_figure)
     p = data["parameters"]
@@ -188,15 +262,18 @@ def register_hysteresis(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--a", default="1/2", help="acceleration a (default 1/2)")
     parser.add_argument("--v", default="1", help="maximal velocity v (default 1)")
-    parser.add_argument("--length", type=positive_int, default=1000, help="ring length L")
+    parser.add_argument("--length", type=count("--length"), default=1000, help="ring length L")
     parser.add_argument("--protocol", default="gentle", help="gentle or random")
-    parser.add_argument("--seed", type=int, default=0, help="seed of the random protocol")
+    parser.add_argument(
+        "--seed", type=count("--seed", 0), default=0, help="seed of the random protocol"
+    )
     parser.add_argument(
         "--seeds",
-        type=positive_int,
+        type=count("--seeds"),
         default=1,
         help="random protocol: loops with seeds SEED, SEED + 1, ...",
     )
+    add_work_limit(parser)
     add_outputs(parser, "hysteresis")
     parser.set_defaults(run=cmd_hysteresis)
 
@@ -212,6 +289,10 @@ def cmd_atlas(args: argparse.Namespace) -> int:
         data = load(args.source, "atlas")
     else:
         a, v = parameters(args.a, args.v)
+        if args.max_length <= 62:  # base^max_length is cheap here: the hard limits first
+            check_atlas(a, v, args.max_length)
+        need = atlas_work(a, v, args.max_length, args.max_work)
+        check_work(need, f"atlas up to {args.max_length} sites", args.max_work, at_least=True)
         check_atlas(a, v, args.max_length)
         data = atlas_experiment(a, v, args.max_length, args.scheduler)
     write_outputs(args, data, plot.atlas_figure)
@@ -235,7 +316,11 @@ def register_atlas(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--a", default="1/2", help="acceleration a (default 1/2)")
     parser.add_argument("--v", default="2", help="maximal velocity v (default 2)")
     parser.add_argument(
-        "--max-length", type=positive_int, default=10, help="largest ring length (default 10)"
+        "--max-length",
+        type=count("--max-length"),
+        default=10,
+        help="largest ring length (default 10)",
     )
+    add_work_limit(parser)
     add_outputs(parser, "atlas")
     parser.set_defaults(run=cmd_atlas)

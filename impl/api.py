@@ -34,10 +34,13 @@ def run(
     boundary: str = "ring",
     *,
     backend: str = "auto",
+    max_work: int | None = None,
 ) -> Config:
-    """T^steps x (e:maps): the final configuration of ``spec.orbit(x, a, v, steps, boundary)``."""
+    """T^steps x (e:maps): the final configuration of ``spec.orbit(x, a, v, steps, boundary)``.
+    More than ``max_work`` particle updates (default impl ``MAX_WORK``, see ``Chain.run``)
+    is refused before the first step."""
     check_steps(steps)
-    return state(x, a, v, boundary, backend).run(steps).to_config()
+    return state(x, a, v, boundary, backend).run(steps, max_work=max_work).to_config()
 
 
 def step(
@@ -61,7 +64,8 @@ def time_average_velocity(
     backend: str = "auto",
 ) -> Fraction:
     """lim L(x, i, t)/t on a ring (Lemma 2.2), as ``spec.time_average_velocity``; the
-    search for the period is capped as ``Ring.time_average_velocity`` says."""
+    search for the period is capped as ``Ring.time_average_velocity`` says (by default
+    impl ``MAX_WORK``, and ``QUICK_WORK`` when ceil(v/a) alone exceeds that cap)."""
     ring = Ring.from_config(x, a, v, backend=backend)
     if not ring.n_particles:
         raise ModelError("the ring has no particles; the time average velocity needs one")

@@ -25,7 +25,7 @@ from blank_traffic.spec.model import (
 from blank_traffic.spec.params import RationalLike
 
 from .backend import kernels
-from .state import CHUNK_STEPS, CHUNK_WORK, check_whole
+from .state import CHUNK_STEPS, CHUNK_WORK, STEP_COST, check_run_work, check_whole
 from .units import INT64_MAX, Units, check_gaps, denominator_lcm, make_units
 
 
@@ -85,16 +85,20 @@ def batch_run(
     *,
     check: bool = True,
     backend: str = "auto",
+    max_work: int | None = None,
 ) -> np.ndarray:
     """T^steps applied to every row of the (B, L) batch ``x`` (a ring of L sites each),
     as a new (B, L) int64 array; a = p/q, v = vq/q, velocities in units of 1/q.
 
     ``check=False`` skips the admissibility check (e:adm-pos) of the input, for searches
     that only feed rows T produced; an inadmissible row then gives no defined result.
+    A run of more than ``max_work`` updates, steps x (B L + STEP_COST) (default impl
+    ``MAX_WORK``, about a minute compiled), is refused before the first step.
     """
     units = batch_units(p, q, vq)
     count = check_steps(steps)
     array = batch_array(x)
+    check_run_work(count, array.size + STEP_COST, "batch_run", max_work)
     check_gaps(array.shape[1], units, "L")
     if check:
         check_batch(array, units, backend)

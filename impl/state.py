@@ -14,7 +14,7 @@ from typing import NamedTuple, TypeVar
 
 import numpy as np
 from blank_traffic.spec import HOLE, ClaimViolation, Config, ModelError, positive
-from blank_traffic.spec.limits import check_memory
+from blank_traffic.spec.limits import check_memory, check_work, count_text
 from blank_traffic.spec.model import (
     ENTRY_BYTES,
     check_admissible,
@@ -36,11 +36,19 @@ S = TypeVar("S", bound="Chain")
 CHUNK_WORK = 2 * 10**7
 CHUNK_STEPS = 2**16
 
-#: Work ``Ring.time_average_velocity`` spends by default looking for the period, in
-#: particle updates with STEP_COST more for each step (about a minute compiled);
-#: ``max_steps=`` lifts it.
+#: Work a call spends by default, in particle updates with STEP_COST more for each step
+#: (about a minute compiled): ``run`` and ``batch_run`` refuse more before they start
+#: (``max_work=`` lifts it), ``Ring.time_average_velocity`` stops looking for the period
+#: there (``max_steps=`` lifts it).
 MAX_WORK = 10**11
 STEP_COST = 64
+#: What a step of the numpy kernels' period search costs beyond its particles, in the same
+#: units (a Python loop step of 50-300 microseconds; the compiled one does 10^9 updates a
+#: second), so that the default search takes about as long with either backend.
+NUMPY_STEP_COST = 10**5
+#: Work a default period search spends before it is refused when the transient it
+#: expects (ceil(v/a) steps from rest) is beyond its cap (well under a second).
+QUICK_WORK = 5 * 10**7
 
 _NONE = np.empty(0, np.int64)
 
@@ -176,11 +184,20 @@ class Chain:
         if not self.ring:
             check_gaps(reach + 1 + steps * self.units.dmax, self.units, "line span")
 
-    def run(self: S, steps: int = 1, *, record: bool = False, max_memory: int | None = None) -> S:
+    def run(
+        self: S,
+        steps: int = 1,
+        *,
+        record: bool = False,
+        max_memory: int | None = None,
+        max_work: int | None = None,
+    ) -> S:
         """Apply T ``steps`` times in place and return ``self``.  With ``record``, also
         note the space average velocity and the number of jams of the state after each
         step (``space_average_velocity_per_step``, ``jams_per_step``): 16 bytes a step,
         refused before the first step beyond ``max_memory`` (default spec MAX_MEMORY).
+        A run of more than ``max_work`` particle updates, steps x (N + STEP_COST)
+        (default ``MAX_WORK``, about a minute compiled), is refused before the first step.
 
         The kernel runs in chunks of about ``CHUNK_WORK`` particle updates, so Ctrl-C
         (KeyboardInterrupt) is raised within a fraction of a second; the state is then
@@ -188,7 +205,8 @@ class Chain:
         count = check_steps(steps)
         if record:
             check_memory(16 * count, f"run(record=True) of {count} steps", max_memory)
-        self._check_run(count)
+        self._check_run(count)  # int64 first: no max_work lifts that
+        check_run_work(count, self.n_particles + STEP_COST, "run", max_work)
         u = self.units
         m, k = u.magic()
         moved = np.zeros(count, np.int64) if record else _NONE
@@ -303,14 +321,26 @@ class Ring(Chain):
         tests hold it equal to the spec's, which does compare them.  The search is capped
         so that neither a position nor the running total D <= N p [v] leaves int64, and by
         default to ``MAX_WORK`` particle updates (a tiny a makes the transient long; pass
-        ``max_steps`` to search further).
+        ``max_steps`` to search further).  When ceil(v/a), the steps a particle at rest
+        needs to reach v, alone exceeds that default cap, the default search stops after
+        ``QUICK_WORK`` (well under a second) and the refusal says why.
         """
         period, total, _ = self._period(max_steps)
         return Fraction(total, self.n_particles * period)
 
+    def _step_cost(self) -> int:
+        return self.n_particles + (NUMPY_STEP_COST if self.kernels.name == "numpy" else STEP_COST)
+
     def default_steps(self) -> int:
-        """The search's default cap: ``MAX_WORK`` particle updates."""
-        return max(1, MAX_WORK // (self.n_particles + STEP_COST))
+        """The search's default cap: ``MAX_WORK`` particle updates, a step costing
+        N + ``STEP_COST`` (N + ``NUMPY_STEP_COST`` with the numpy kernels)."""
+        return max(1, MAX_WORK // self._step_cost())
+
+    def rest_steps(self) -> int:
+        """ceil(v / a): the steps a particle at rest needs to reach v, the order of the
+        transient of a ring that starts from rest (the search's cost grows with it)."""
+        u = self.units
+        return -(-u.vq // u.p)
 
     def _search_cap(self, max_steps: int | None) -> int:
         u = self.units
@@ -320,7 +350,10 @@ class Ring(Chain):
             INT64_MAX // (self.n_particles * max(1, u.dmax)),
         )
         if max_steps is None:
-            return min(self.default_steps(), limit)
+            default = self.default_steps()
+            if self.rest_steps() > default:  # not expected to repeat within the cap
+                default = min(default, max(1, QUICK_WORK // self._step_cost()))
+            return min(default, limit)
         return min(check_whole(max_steps, "max_steps", least=1), limit)
 
     def _period(self, max_steps: int | None) -> tuple[int, int, int]:
@@ -337,9 +370,17 @@ class Ring(Chain):
             self.positions, self.velocities, self.length, u.p, u.q, u.vq, m, k, cap
         )
         if period < 0:
+            rest = self.rest_steps()
+            slow = (
+                f"; at a = {u.a} a particle needs ceil(v/a) = {count_text(rest)} steps to "
+                "reach v from rest, more than the default cap"
+                if max_steps is None and rest > default
+                else ""
+            )
+            cost = self._step_cost() - self.n_particles
             raise ModelError(
                 f"max_steps: the orbit did not repeat within {cap} steps (default "
-                f"impl MAX_WORK // (N + {STEP_COST}) = {default}); pass a larger max_steps"
+                f"impl MAX_WORK // (N + {cost}) = {default}){slow}; pass a larger max_steps"
             )
         # the sites are the same set shifted by s, so D = N s (mod L)
         if (int(total) - self.n_particles * int(shift)) % self.length:
@@ -428,6 +469,19 @@ def quick_particles(
     except ModelError:
         return None
     return sites, scaled, units
+
+
+def check_run_work(steps: int, per_step: int, what: str, max_work: object = None) -> None:
+    """Refuse ``steps`` steps costing ``per_step`` particle updates each beyond
+    ``max_work`` (default ``MAX_WORK``), before the first step (spec.limits.check_work)."""
+    check_work(
+        steps * per_step,
+        f"{what}: {count_text(steps)} steps",
+        max_work,
+        default=MAX_WORK,
+        unit="particle updates",
+        where="impl MAX_WORK",
+    )
 
 
 def check_whole(value: object, name: str, least: int = 0) -> int:

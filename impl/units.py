@@ -14,9 +14,12 @@ from fractions import Fraction
 from math import lcm
 
 from blank_traffic.spec import ModelError
+from blank_traffic.spec.params import whole
 
 #: The largest value of numpy's int64.
 INT64_MAX = 2**63 - 1
+#: How to avoid the int64 limits on q and v q + a q.
+FIX = "use a, v and velocities with smaller denominators"
 
 
 def check_int64(value: int, what: str, fix: str) -> int:
@@ -28,11 +31,25 @@ def check_int64(value: int, what: str, fix: str) -> int:
 
 @dataclass(frozen=True)
 class Units:
-    """a = p/q and v = vq/q; a velocity x is stored as the integer x q (exactness)."""
+    """a = p/q and v = vq/q; a velocity x is stored as the integer x q (exactness).
+
+    p, q and vq are whole numbers >= 1 (an int or any numbers.Integral such as numpy.int64,
+    kept as an int; the spec's ``whole`` check, so no float, text or bool), with q and
+    vq + p (a velocity after acceleration, in units 1/q) within int64; anything else is a
+    one-line ModelError naming the parameter, raised here, before any kernel sees it.
+    """
 
     p: int
     q: int
     vq: int
+
+    def __post_init__(self) -> None:
+        for name in ("p", "q", "vq"):
+            object.__setattr__(self, name, whole(getattr(self, name), name, least=1))
+        check_int64(self.q, "q (the common denominator of a, v and the velocities)", FIX)
+        check_int64(
+            self.vq + self.p, "v q + a q (a velocity after acceleration, in units 1/q)", FIX
+        )
 
     @property
     def a(self) -> Fraction:
@@ -67,13 +84,12 @@ def denominator_lcm(values: Iterable[Fraction]) -> int:
 
 
 def make_units(a: Fraction, v: Fraction, q: int) -> Units:
-    """Units for a = p/q, v = vq/q, refusing those whose velocity arithmetic leaves int64."""
-    fix = "use a, v and velocities with smaller denominators"
-    check_int64(q, "q (the common denominator of a, v and the velocities)", fix)
+    """Units for a = p/q, v = vq/q, refusing those whose velocity arithmetic leaves int64
+    (checked by ``Units`` itself)."""
+    check_int64(q, "q (the common denominator of a, v and the velocities)", FIX)
     p, vq = a * q, v * q
     if p.denominator != 1 or vq.denominator != 1:
         raise ModelError(f"q = {q} is not a multiple of the denominators of a = {a}, v = {v}")
-    check_int64(int(vq) + int(p), "v q + a q (a velocity after acceleration, in units 1/q)", fix)
     return Units(int(p), q, int(vq))
 
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
+from blank_traffic.experiments.cli import count
 from blank_traffic.spec import ModelError
 
 
@@ -32,8 +33,15 @@ def register_vectors(parser: argparse.ArgumentParser) -> None:
 
 
 def cmd_generate(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from blank_traffic.output import check_writable
+
     from .vectors import write
 
+    if not args.out.strip():  # Path("") is the current folder: say so rather than write there
+        raise ModelError("--out is empty; give the folder to write into, e.g. --out vectors")
+    check_writable(Path(args.out) / "ring.json", "--out")  # missing, unwritable, name too long
     for path in write(args.out):
         print(path)
     return 0
@@ -79,7 +87,7 @@ def register_conformance(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--max-restarts",
-        type=int,
+        type=count("--max-restarts", 0),
         default=20,
         help="give up after this many restarts in a row without a response (default 20)",
     )

@@ -25,6 +25,7 @@ import textwrap
 from fractions import Fraction
 from typing import TYPE_CHECKING, Any
 
+from blank_traffic.experiments.cli import count
 from blank_traffic.spec import ModelError, positive
 
 if TYPE_CHECKING:
@@ -299,7 +300,9 @@ def register(parser: argparse.ArgumentParser) -> None:
         choices=["exhaustive", "random", "symbolic"],
         help="engine (default: the claim's first)",
     )
-    parser.add_argument("--max-sites", type=int, metavar="N", help="largest configuration searched")
+    parser.add_argument(
+        "--max-sites", type=count("--max-sites"), metavar="N", help="largest configuration searched"
+    )
     parser.add_argument("--a", metavar="LIST", help="accelerations searched, e.g. 1/2,1/3")
     parser.add_argument("--v", metavar="LIST", help="maximal velocities searched, e.g. 1,2")
     parser.add_argument(
@@ -311,9 +314,14 @@ def register(parser: argparse.ArgumentParser) -> None:
         metavar="ADDRESS",
         help="run exhaustive shards on a Dask cluster, e.g. tcp://host:8786",
     )
-    parser.add_argument("--seed", type=int, default=20050411, help="seed of the random engine")
     parser.add_argument(
-        "--examples", type=int, metavar="N", help="examples of the random engine (default 300)"
+        "--seed", type=count("--seed", 0), default=20050411, help="seed of the random engine"
+    )
+    parser.add_argument(
+        "--examples",
+        type=count("--examples"),
+        metavar="N",
+        help="examples of the random engine (default 300)",
     )
     parser.add_argument(
         "--all", action="store_true", help="run every claim with every search engine (see --tier)"

@@ -9,7 +9,7 @@ from math import floor, gcd
 
 from .errors import ClaimViolation, ModelError
 from .jams import count_particles, w
-from .limits import MAX_MEMORY, MAX_WORK, check_memory
+from .limits import MAX_MEMORY, MAX_WORK, QUICK_WORK, check_memory, check_work, count_text
 from .model import (
     as_config,
     check_admissible,
@@ -21,7 +21,7 @@ from .model import (
     step_unchecked,
 )
 from .notation import Config
-from .params import RationalLike, positive, to_fraction, whole
+from .params import RationalLike, positive, shown, to_fraction, whole
 
 
 def density(x: Sequence[object], n: int | None = None, m: int | None = None) -> Fraction:
@@ -40,16 +40,29 @@ def travel(
     v: RationalLike = 1,
     steps: int = 1,
     boundary: str = "ring",
+    *,
+    max_work: int | None = None,
 ) -> tuple[int, ...]:
     """L(x, i, t) for t = ``steps``: the distance each particle covers, in initial site order.
 
     Each particle moves by the integer part of its own velocity ((e:maps), sigma), so its
-    distance is the sum of those parts along the orbit.
+    distance is the sum of those parts along the orbit.  The run costs ``steps`` x L site
+    updates; beyond ``max_work`` (default ``limits.MAX_WORK``, seconds) it is
+    refused before the first step, with the estimate.
     """
     check_boundary(boundary)
     count = check_steps(steps)
     acc, vmax = positive(a, "a"), positive(v, "v")
     state = check_admissible(x, vmax, boundary)
+    what = f"travel: {shown(count)} steps of {len(state)} sites"
+    check_work(count * max(1, len(state)), what, max_work)
+    return distances(state, acc, vmax, count, boundary)
+
+
+def distances(
+    state: Config, acc: Fraction, vmax: Fraction, count: int, boundary: str
+) -> tuple[int, ...]:
+    """The loop of ``travel`` on checked arguments (no work limit: the caller bounds it)."""
     owner = {site: r for r, site in enumerate(particle_sites(state))}
     covered = [0] * len(owner)
     for _ in range(count):
@@ -87,10 +100,19 @@ def time_average_velocity(
     stood; after K = N / gcd(N, r) periods every particle has covered K r L / N sites.
 
     Every visited state is kept until one repeats, at most ``max_steps`` of them (default
-    ``limits.MAX_WORK // L``, and no more than ``limits.MAX_MEMORY`` holds; the transient
-    grows like L / a, so a tiny a needs more); a ModelError says so when the orbit has not
-    repeated by then.  With an explicit ``max_steps`` keeping them must fit in
-    ``max_memory`` bytes (default ``limits.MAX_MEMORY``), checked before the first step.
+    ``limits.MAX_WORK // L``, and no more than ``limits.MAX_MEMORY`` holds); a ModelError
+    says so when the orbit has not repeated by then.  With an explicit ``max_steps``
+    keeping them must fit in ``max_memory`` bytes (default ``limits.MAX_MEMORY``),
+    checked before the first step.
+
+    The search costs about L site updates a step, and its length grows with the
+    denominator of a: a particle at rest needs ceil(v / a) steps to reach v, so a ring
+    that starts from rest has a transient of that order.  When ceil(v / a) alone exceeds
+    the default cap, the default search stops after ``limits.QUICK_WORK`` site updates
+    (well under a second) instead of spending the whole cap on an orbit that is not
+    expected to repeat within it, and the refusal says so; pass ``max_steps`` to search
+    as far as it needs.  (The paper's examples, a = 1/2 on rings of a few dozen sites,
+    are far from either cap.)
     """
     acc, vmax = positive(a, "a"), positive(v, "v")
     state = check_admissible(x, vmax, "ring")
@@ -98,9 +120,10 @@ def time_average_velocity(
     if count == 0:
         raise ModelError("the ring has no particles; the time average velocity needs one")
     per_state = state_bytes(state) + 100  # the tuple and its dict entry
+    rest = -(-vmax // acc)  # ceil(v / a): the steps from rest to v
     if max_steps is None:  # by default the cap also keeps the table within MAX_MEMORY
         default = max(1, min(MAX_WORK // len(state), MAX_MEMORY // per_state))
-        cap = default
+        cap = default if rest <= default else min(default, max(1, QUICK_WORK // len(state)))
     else:
         default = max(1, MAX_WORK // len(state))
         cap = whole(max_steps, "max_steps", least=1)
@@ -109,23 +132,29 @@ def time_average_velocity(
     t = 0
     while state not in seen:
         if t >= cap:
+            slow = (
+                f"; at a = {acc} a particle needs ceil(v/a) = {count_text(rest)} steps to "
+                "reach v from rest, more than the default cap"
+                if max_steps is None and rest > default
+                else ""
+            )
             raise ModelError(
                 f"max_steps: the orbit did not repeat within {cap} steps (default "
-                f"spec.MAX_WORK // L = {default}); pass a larger max_steps"
+                f"spec.MAX_WORK // L = {default}){slow}; pass a larger max_steps"
             )
         seen[state] = t
         state = step_unchecked(state, acc, vmax, "ring")
         t += 1
     period = t - seen[state]
-    total = sum(travel(state, acc, vmax, period, "ring"))
+    total = sum(distances(state, acc, vmax, period, "ring"))
     if total % len(state):
         raise ClaimViolation(f"over a period the particles covered {total}, not a multiple of L")
     r = total // len(state)
     periods = count // gcd(count, r) if r else 1
-    distances = set(travel(state, acc, vmax, periods * period, "ring"))
-    if len(distances) != 1:
-        raise ClaimViolation(f"Lemma 2.2: particles covered different distances {distances}")
-    return Fraction(distances.pop(), periods * period)
+    covered = set(distances(state, acc, vmax, periods * period, "ring"))
+    if len(covered) != 1:
+        raise ClaimViolation(f"Lemma 2.2: particles covered different distances {covered}")
+    return Fraction(covered.pop(), periods * period)
 
 
 def gamma1(a: RationalLike, v: RationalLike = 1) -> Fraction:

@@ -17,7 +17,7 @@ from math import floor
 from .errors import ModelError, NotAdmissible
 from .limits import MAX_MEMORY, check_memory
 from .notation import HOLE, Config
-from .params import RationalLike, positive, to_fraction, whole
+from .params import RationalLike, positive, shown, to_fraction, whole
 
 BOUNDARIES = ("ring", "line")
 
@@ -244,7 +244,9 @@ def orbit(
     acc, vmax = positive(a, "a"), positive(v, "v")
     states = [check_admissible(x, vmax, boundary)]
     check_memory(
-        (count + 1) * state_bytes(states[0]), f"orbit: {count + 1} configurations", max_memory
+        (count + 1) * state_bytes(states[0]),
+        f"orbit: {shown(count + 1)} configurations",
+        max_memory,
     )
     for _ in range(count):
         states.append(step_unchecked(states[-1], acc, vmax, boundary))

@@ -100,8 +100,20 @@ def whole(value: object, name: str, least: int | None = 0) -> int:
     (no lower bound for None), as an int; else a one-line ModelError naming ``name``."""
     if isinstance(value, bool) or not isinstance(value, Integral):
         bound = "" if least is None else f" >= {least}"
-        raise ModelError(f"{name} must be a whole number{bound}, got {value!r}")
+        raise ModelError(f"{name} must be a whole number{bound}, got {shown(value)}")
     number = int(value)
     if least is not None and number < least:
-        raise ModelError(f"{name} must be a whole number >= {least}, got {value!r}")
+        raise ModelError(f"{name} must be a whole number >= {least}, got {shown(number)}")
     return number
+
+
+def shown(value: object) -> str:
+    """``repr(value)`` for a message, at most 40 characters (an int of thousands of digits
+    cannot even be printed: str() refuses beyond 4300)."""
+    if isinstance(value, int) and value.bit_length() > 128:
+        return f"an integer of about {int(value.bit_length() * 0.30103) + 1} digits"
+    try:
+        text = repr(value)
+    except Exception:  # noqa: BLE001 - a broken __repr__ must not replace the message
+        text = f"a {type(value).__name__}"
+    return text if len(text) <= 40 else text[:37] + "..."

@@ -285,7 +285,7 @@ def test_impl_run_stops_at_ctrl_c() -> None:
         "x = spec.parse('01..1.', '1/2')\n"
         "impl.run(x, '1/2', steps=10)\n"  # compile (or load the cache) first
         "print('ready', flush=True)\n"
-        "impl.run(x, '1/2', steps=10**12)\n"
+        "impl.run(x, '1/2', steps=10**12, max_work=10**15)\n"  # lift the work limit
         "print('finished', flush=True)\n"
     )
     proc = subprocess.Popen(

@@ -14,9 +14,9 @@ child's address space is capped, so a run that would need gigabytes fails as a
 MemoryError (a failure: the promise is a ModelError with the estimate) instead of
 swapping the shared machine.
 
-Failures that other helpers are fixing are listed in ``OPEN_API``/``OPEN_CLI`` with their
-exact calls; the test fails on any failure not listed, and warns about a listed one that
-now passes (remove it from the list then).
+Failures known and not yet fixed may be listed in ``OPEN_API``/``OPEN_CLI`` with their
+exact calls (both empty now); the test fails on any failure not listed, and on a listed
+one that now passes (remove it from the list then, so that a stale list hides nothing).
 """
 
 from __future__ import annotations
@@ -719,87 +719,31 @@ def cli_calls() -> list[list[str]]:
     return out + CLI_SPECIFIC
 
 
-#: Failures still open on main at 3e40b7f (merged 19:50 UTC), each for its owner to fix
-#: (docs/RELIABILITY.md): impl.Units and the unbounded runs (rules), prove --timeout and
-#: --json (search), vectors generate --out (reference), fd/hysteresis/atlas without a work
-#: limit (experiments; merged 20:16 UTC).  The exact calls, so that each
-#: fix shows; the test warns when one of them passes (remove it then).
-
-
-OPEN_API: set[str] = {
-    "impl.Units(p=None)",
-    "impl.Units(p=bytes)",
-    "impl.Units(p=inf)",
-    "impl.Units(p=nan)",
-    "impl.Units(p=object)",
-    "impl.Units(p=str-arabic-digit)",
-    "impl.Units(p=str-empty)",
-    "impl.Units(q=None)",
-    "impl.Units(q=bytes)",
-    "impl.Units(q=inf)",
-    "impl.Units(q=nan)",
-    "impl.Units(q=object)",
-    "impl.Units(q=str-arabic-digit)",
-    "impl.Units(q=str-empty)",
-    "impl.Units(vq=None)",
-    "impl.Units(vq=bytes)",
-    "impl.Units(vq=inf)",
-    "impl.Units(vq=nan)",
-    "impl.Units(vq=object)",
-    "impl.Units(vq=str-arabic-digit)",
-    "impl.Units(vq=str-empty)",
-    "impl.batch_run(steps=2**63)",
-    "impl.batch_run(steps=huge)",
-    "impl.run(x, a, steps=10**12)",
-    "impl.time_average_velocity(x, 1/10**6)",
-    "spec.time_average_velocity(x, 1/10**6)",
-    "spec.travel(steps=2**63)",
-    "spec.travel(steps=huge)",
-}
-OPEN_CLI: set[str] = {
-    "atlas --a 1/2 --v 2 --max-length 1000000000000 --json @JSON",
-    "atlas --a 1/2 --v 2 --max-length 4611686018427387904 --json @JSON",
-    "atlas --a 1/2 --v 2 --max-length 9223372036854775808 --json @JSON",
-    "fd --a 1/2 --v 1 --length 6 --densities 1/3 --seeds 1000000000000 --seed 0 --json @JSON",
-    "fd --a 1/2 --v 1 --length 6 --densities 1/3 --seeds 4611686018427387904 --seed 0 --json @JSON",
-    "fd --a 1/2 --v 1 --length 6 --densities 1/3 --seeds 9223372036854775808 --seed 0 --json @JSON",
-    "fd --a 1/2 --v 1 --length 9223372036854775808 --densities 1/3 --seeds 1 --seed 0 --json @JSON",
-    "hysteresis --a 1/2 --v 1 --length 1000000000000 --protocol gentle --seed 0 --json @JSON",
-    "hysteresis --a 1/2 --v 1 --length 1_000 --protocol gentle --seed 0 --json @JSON",
-    "prove num-part --json ",
-    "prove num-part --json /",
-    "prove num-part --json /nonexistent/x.json",
-    "prove num-part --json /proc/x.json",
-    "prove num-part --timeout 1e309",
-    "prove num-part --timeout inf",
-    "prove num-part --timeout nan",
-    "prove order-and-collision --timeout '1'*5000 --json @JSON",
-    "prove order-and-collision --timeout 1e309 --json @JSON",
-    "prove order-and-collision --timeout 1e99999999 --json @JSON",
-    "prove order-and-collision --timeout 1e999999999 --json @JSON",
-    "prove order-and-collision --timeout 30 --json '1'*5000",
-    "prove order-and-collision --timeout 30 --json /nonexistent/x.json",
-    "prove order-and-collision --timeout 30 --json /proc/x",
-    "prove order-and-collision --timeout 30 --json 1/0",
-    "prove order-and-collision --timeout 30 --json 1/3",
-    "prove order-and-collision --timeout inf --json @JSON",
-    "prove order-and-collision --timeout nan --json @JSON",
-    "vectors generate --out ",
-    "vectors generate --out '1'*5000",
-}
+#: Failures known and still open, each for its owner to fix (docs/RELIABILITY.md): the
+#: exact calls, so that each fix shows.  Empty since issue 10's last open items were fixed;
+#: kept for future use: a listed call that passes fails the test (the list is stale and
+#: would hide a regression of that call), as does any failure not listed.
+OPEN_API: set[str] = set()
+OPEN_CLI: set[str] = set()
 
 
 def _report(found: dict[str, str], open_: set[str], what: str) -> None:
-    """Fail on a failure not in ``open_``; warn about listed ones that now pass (a fix has
-    landed: remove them from the list)."""
-    import warnings
-
+    """Fail on a failure not in ``open_``, and on a listed one that now passes (a fix has
+    landed: remove it from the list, so that the list cannot hide a regression)."""
     new = {k: v for k, v in found.items() if k not in open_}
     fixed = sorted(open_ - set(found))
-    if fixed:
-        warnings.warn(f"{what}: fixed, remove from OPEN: {fixed}", stacklevel=2)
     lines = [f"{k}: {v}" for k, v in sorted(new.items())]
     assert not new, f"{what}: {len(new)} new failures:\n" + "\n".join(lines)
+    assert not fixed, f"{what}: listed as open but passing now, remove from OPEN: {fixed}"
+
+
+def test_report_fails_on_a_stale_open_entry() -> None:
+    """The mechanism itself: an unlisted failure and a listed pass both fail."""
+    _report({"f(x)": "hang"}, {"f(x)"}, "API")  # listed and still failing: fine
+    with pytest.raises(AssertionError, match="new failures"):
+        _report({"f(x)": "hang"}, set(), "API")
+    with pytest.raises(AssertionError, match="remove from OPEN: \\['f\\(x\\)'\\]"):
+        _report({}, {"f(x)"}, "API")
 
 
 @pytest.fixture(scope="module")
