@@ -136,20 +136,27 @@ def spec_positive(text: str, name: str) -> Fraction:
     return positive(text.strip(), name)
 
 
-def whole(name: str) -> Callable[[str], int]:
-    """An argparse type: a whole number >= 0 in ASCII digits (at most 30), or a power of ten
-    written like 1e12; ``name`` is the parameter the message names."""
+def whole(name: str, least: int = 0) -> Callable[[str], int]:
+    """An argparse type: a whole number >= ``least`` in ASCII digits (at most 30), or a
+    power of ten written like 1e12; ``name`` is the parameter the message names."""
 
     def read(text: str) -> int:
         stripped = text.strip()
         if re.fullmatch(r"[1-9]\d{0,2}[eE]\d{1,2}", stripped, re.ASCII):
             mantissa, exponent = re.split("[eE]", stripped)
-            return int(mantissa) * 10 ** int(exponent)
-        if not text.isascii() or not _WHOLE.fullmatch(text):
+            value = int(mantissa) * 10 ** int(exponent)
+        elif not text.isascii() or not _WHOLE.fullmatch(text):
             raise argparse.ArgumentTypeError(
-                f"{name} must be a whole number >= 0 (ASCII digits, at most 30), got {text[:30]!r}"
+                f"{name} must be a whole number >= {least} (ASCII digits, at most 30), "
+                f"got {text[:30]!r}"
             )
-        return int(stripped)
+        else:
+            value = int(stripped)
+        if value < least:
+            raise argparse.ArgumentTypeError(
+                f"{name} must be a whole number >= {least}, got {value}"
+            )
+        return value
 
     read.__name__ = "whole"
     return read
@@ -316,7 +323,7 @@ def run_diagram(x: Config, boundary: str, args: argparse.Namespace) -> int:
     kept: list[Config] = []
     plots = args.png is not None or args.svg is not None
     with ExitStack() as stack:
-        sink = stack.enter_context(JsonStates(args, "config")) if args.json else None
+        sink = stack.enter_context(JsonStates(args, "config")) if args.json is not None else None
         bar = stack.enter_context(progress(steps))
         rows = Rows(sys.stdout)
         for t, state in enumerate(diagram.states(x, a, v, steps, boundary)):
@@ -382,7 +389,7 @@ def simulate_signed(text: str, args: argparse.Namespace) -> int:
     run = diagram.signed_states(particles, a, v, steps, args.reading)
     stopped: str | None = None
     with ExitStack() as stack:
-        sink = stack.enter_context(JsonStates(args, "particles")) if args.json else None
+        sink = stack.enter_context(JsonStates(args, "particles")) if args.json is not None else None
         bar = stack.enter_context(progress(steps))
         out = SignedRows(sys.stdout, size, a, v, particles)
         t = 0

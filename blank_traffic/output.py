@@ -45,7 +45,10 @@ def provenance() -> dict[str, Any]:
 
 
 def check_writable(path: str | os.PathLike[str], option: str) -> None:
-    """Refuse, before any work, a path whose folder is missing or not writable."""
+    """Refuse, before any work, an empty name or a path whose folder is missing or not
+    writable."""
+    if not str(path).strip():  # Path("") is the current folder
+        raise ModelError(f"{option} is empty; give the name of the file to write")
     target = Path(path)
     try:
         if target.is_dir():

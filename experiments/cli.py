@@ -75,11 +75,7 @@ def count(name: str, least: int = 1) -> Any:
     def read(text: str) -> int:
         from blank_traffic.cli import whole
 
-        value: int = whole(name)(text)
-        if value < least:
-            raise argparse.ArgumentTypeError(
-                f"{name} must be a whole number >= {least}, got {value}"
-            )
+        value: int = whole(name, least)(text)
         return value
 
     read.__name__ = "whole"

@@ -204,7 +204,7 @@ def simulate_random(args: argparse.Namespace, stream: TextIO | None = None) -> i
     stats = run_chunks(state, steps, sys.stderr if stream is None else stream)
     for line in summary(state, stats, length):
         print(line)
-    if args.json:
+    if args.json is not None:
         report = summary_json(state, stats, length, args.seed)
         write_json(args.json, {"provenance": provenance(), **report})
     return 0

@@ -208,7 +208,7 @@ def cmd_prove(args: argparse.Namespace) -> int:
     from blank_traffic.output import check_writable, provenance, write_json
 
     timeout = check_timeout(args.timeout)
-    if args.json:
+    if args.json is not None:
         check_writable(args.json, "--json")
     if args.list:
         for line in list_lines():
@@ -234,7 +234,7 @@ def cmd_prove(args: argparse.Namespace) -> int:
             print(line)
     if not args.quiet:
         print(f"total {sum(r['seconds'] for r in records):.2f} s")
-    if args.json:
+    if args.json is not None:
         write_json(args.json, {"provenance": provenance(), "checks": records})
     for line in problems:
         print(f"blank-traffic prove: manifest mismatch: {line}", file=sys.stderr)

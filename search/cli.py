@@ -243,7 +243,7 @@ def cmd_search(args: argparse.Namespace) -> int:
     if args.all:
         from .manifest import run_tier
 
-        if args.json:
+        if args.json is not None:
             check_writable(args.json, "--json")
         return run_tier(
             args.tier, check=args.check_manifest, json_path=args.json, scheduler=args.scheduler
@@ -253,7 +253,7 @@ def cmd_search(args: argparse.Namespace) -> int:
     v_values = parse_values(args.v, "--v")
     if args.max_sites is not None and args.max_sites < 1:
         raise ModelError(f"--max-sites must be at least 1, got {args.max_sites}")
-    if args.json:
+    if args.json is not None:
         check_writable(args.json, "--json")
     if args.scheduler is not None:
         from blank_traffic.sweep import check_scheduler
@@ -276,7 +276,7 @@ def cmd_search(args: argparse.Namespace) -> int:
     )
     for line in report(result, claim):
         print(line)
-    if args.json:
+    if args.json is not None:
         write_json(args.json, {"provenance": provenance(), "result": result_json(result, claim)})
     return EXIT.get(result.verdict, 0)
 

@@ -31,6 +31,7 @@ from functools import cache
 from math import lcm
 from typing import Any
 
+from blank_traffic.impl.units import Units
 from blank_traffic.spec import HOLE, Config, ModelError
 
 #: Ranks and counts are int64 in the kernels.
@@ -38,20 +39,9 @@ INT64_LIMIT = 2**62
 
 
 @dataclass(frozen=True)
-class Grid:
-    """Velocities k/q, k = 0..vq, i.e. the multiples of 1/q in [0, v]; a = p/q."""
-
-    p: int
-    q: int
-    vq: int
-
-    @property
-    def a(self) -> Fraction:
-        return Fraction(self.p, self.q)
-
-    @property
-    def v(self) -> Fraction:
-        return Fraction(self.vq, self.q)
+class Grid(Units):
+    """Velocities k/q, k = 0..vq, i.e. the multiples of 1/q in [0, v]; a = p/q (the
+    engine's ``Units``, with its checks)."""
 
     @property
     def symbols(self) -> int:
@@ -61,7 +51,7 @@ class Grid:
     @property
     def forced(self) -> int:
         """[v]: the most holes a particle forces ahead of it (e:adm-pos)."""
-        return self.vq // self.q
+        return self.dmax
 
 
 def grid_q(a: Fraction, v_values: tuple[Fraction, ...]) -> int:

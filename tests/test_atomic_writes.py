@@ -90,19 +90,24 @@ def test_killed_writer_leaves_the_old_or_the_new_file(kind: str, tmp_path: Path)
     duration = time.monotonic() - t0
     assert target.read_bytes() == new
     rng = random.Random(f"{SEED}-{kind}")
-    outcomes = set()
-    trials = 8
-    for k in range(trials):  # stratified: one kill in each eighth of [0, 2 x duration]
+    outcomes: set[str] = set()
+    trials, scale = 8, 2 * duration
+    for k in range(4 * trials):  # stratified: one kill in each eighth of [0, scale]
         target.write_text(OLD)
         child = start(kind, target)
-        time.sleep(rng.uniform(k, k + 1) * 2 * duration / trials)
+        time.sleep(rng.uniform(k % trials, k % trials + 1) * scale / trials)
         child.send_signal(signal.SIGKILL)
         child.wait(timeout=60)
         content = target.read_bytes()
         assert content in (OLD.encode(), new), f"{kind}: a torn file of {len(content)} bytes"
         outcomes.add("new" if content == new else "old")
         assert leftovers(tmp_path, target.name) == []
-    # the kills must land on both sides of the rename, or the test shows nothing
+        if k % trials == trials - 1:
+            if len(outcomes) == 2:
+                break
+            # the first write's time misjudged this one's (a loaded machine): every kill
+            # landed on one side of the rename, so move the next round's to the other side
+            scale = scale / 8 if outcomes == {"new"} else scale * 8
     assert outcomes == {"old", "new"}, outcomes
 
 

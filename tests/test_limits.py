@@ -200,12 +200,17 @@ def cli(argv: list[str]) -> tuple[int, str]:
         ),
         (["fd", "--length", "9223372036854775808", "--densities", "1/3"], ["fd: 4 rings"]),
         (["hysteresis", "--length", "1e12"], ["hysteresis: 1 loops of 1999999999997 rings"]),
-        (["hysteresis", "--length", "1_000"], ["--length must be a whole number"]),
+        (["hysteresis", "--length", "1_000"], ["--length must be a whole number >= 1 (ASCII"]),
         (["hysteresis", "--length", "\u0663"], ["--length must be a whole number"]),
         (["fd", "--seed", "-1"], ["--seed must be a whole number"]),
         (["atlas", "--max-length", "0"], ["--max-length must be a whole number >= 1"]),
         (["atlas", "--max-length", "3", "--max-work", "105"], ["106 site-steps", "--max-work"]),
         (["vectors", "generate", "--out", ""], ["--out is empty"]),
+        # an empty file name was read as "no file": prove then ran every check
+        (["prove", "num-part", "--json", ""], ["--json is empty"]),
+        (["search", "num-part", "--json", " "], ["--json is empty"]),
+        (["simulate", "0.", "--a", "1/2", "--json", ""], ["--json is empty"]),
+        (["fd", "--length", "6", "--densities", "1/3", "--png", ""], ["--png is empty"]),
         (["vectors", "generate", "--out", "1" * 5000], ["--out 1111", "cannot write there"]),
     ],
 )
