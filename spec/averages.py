@@ -47,8 +47,8 @@ def travel(
 
     Each particle moves by the integer part of its own velocity ((e:maps), sigma), so its
     distance is the sum of those parts along the orbit.  The run costs ``steps`` x L site
-    updates; beyond ``max_work`` (default ``limits.MAX_WORK``, seconds) it is
-    refused before the first step, with the estimate.
+    updates; beyond ``max_work`` (default ``limits.MAX_WORK``, a few seconds of spec time)
+    it is refused before the first step, with the estimate.
     """
     check_boundary(boundary)
     count = check_steps(steps)
