@@ -1,1 +1,670 @@
-"""Tests that kill the mutants mutmut found surviving in impl (docs/RELIABILITY.md)."""
+"""Tests that kill the mutants mutmut found surviving in impl (docs/RELIABILITY.md).
+
+A fast, deterministic differential test of impl against the spec (the oracle) on a fixed
+table of small admissible configurations (seeded, no Hypothesis, so every mutant sees
+the same inputs), plus the engine's own contracts (units, the cycle, the batch) and its
+exact error messages (docs/DESIGN.md, Errors).  ``make mutation TARGET=impl`` runs this
+module with tests/test_impl_errors.py: each mutant reruns it in seconds.
+"""
+
+from __future__ import annotations
+
+import random
+from fractions import Fraction as F
+
+import numpy as np
+import pytest
+
+from blank_traffic import impl, spec
+from blank_traffic.impl.backend import numba_kernels, numpy_kernels
+from blank_traffic.impl.units import INT64_MAX, Units, check_int64, make_units
+from blank_traffic.spec import HOLE, ModelError, NotAdmissible
+
+H = HOLE
+BACKENDS = impl.available()
+PARAMS = [
+    (F(1, 2), F(1)),
+    (F(1, 3), F(2)),
+    (F(2, 3), F(3, 2)),
+    (F(1), F(3)),
+    (F(3, 2), F(2)),
+    (F(1, 4), F(1, 2)),
+]
+
+
+def admissible(rng: random.Random, size: int, a: F, v: F, boundary: str) -> spec.Config:
+    """A random admissible configuration (e:adm-pos): each particle's velocity is a
+    multiple of 1/6 in [0, v] with i + x_i < i_+, checked by the spec."""
+    sites = sorted(rng.sample(range(size), rng.randint(0, size)))
+    x: list[F] = [H] * size
+    for n, i in enumerate(sites):
+        if n + 1 < len(sites):
+            room = sites[n + 1] - i
+        elif boundary == "ring":
+            room = sites[0] + size - i
+        else:
+            room = size  # the last particle on the line has no particle ahead
+        top = min(v, F(room) - F(1, 6))
+        x[i] = F(rng.randint(0, int(top * 6)), 6)
+    config = tuple(x)
+    assert spec.is_admissible(config, v, boundary)
+    return config
+
+
+def table(boundary: str, count: int, seed: int) -> list[tuple[spec.Config, F, F, int]]:
+    rng = random.Random(seed)
+    rows = []
+    for n in range(count):
+        a, v = PARAMS[n % len(PARAMS)]
+        size = 1 + n % 13
+        rows.append((admissible(rng, size, a, v, boundary), a, v, rng.randint(0, 14)))
+    return rows
+
+
+RINGS = table("ring", 48, 10)
+LINES = table("line", 30, 11)
+# By hand: a ring with a jam, a free flow, a single particle and a full ring.
+RINGS += [
+    (spec.parse("01..1.0.", "1/2"), F(1, 2), F(1), 9),
+    (spec.parse("0...0...", "1/3"), F(1, 3), F(1), 12),
+    (spec.parse("0.....", "1/2"), F(1, 2), F(2), 10),
+    (spec.parse("000", "1/2"), F(1, 2), F(1), 3),
+]
+
+
+def check_against_spec(x: spec.Config, a: F, v: F, steps: int, boundary: str, backend: str):
+    orbit = spec.orbit(x, a, v, steps, boundary)
+    state = impl.state(x, a, v, boundary, backend).run(steps, record=True)
+    assert state.to_config() == orbit[-1]
+    assert state.time == steps
+    assert state.travel.tolist() == list(spec.travel(x, a, v, steps, boundary))
+    assert state.jams_per_step.tolist() == [len(spec.jams(s, boundary)) for s in orbit[1:]]
+    assert state.n_jams() == len(spec.jams(orbit[-1], boundary))
+    assert state.length == len(orbit[-1])
+    if state.n_particles:
+        expected = [spec.space_average_velocity(s) for s in orbit[1:]]
+        assert state.space_average_velocity_per_step() == expected
+        assert state.space_average_velocity() == spec.space_average_velocity(orbit[-1])
+    assert impl.run(x, a, v, steps, boundary, backend=backend) == orbit[-1]
+    assert impl.step(x, a, v, boundary, backend=backend) == spec.step(x, a, v, boundary)
+    # the same state from particle arrays (velocities times 6, all multiples of 1/6)
+    sites = [i for i, xi in enumerate(x) if xi != H]
+    kind = impl.Ring if boundary == "ring" else impl.Line
+    built = kind.from_arrays(sites, [int(x[i] * 6) for i in sites], len(x), a, v, 6, backend=backend)
+    assert built.to_config() == x
+    assert built.run(steps).to_config() == orbit[-1]
+    return state
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_rings_equal_spec(backend: str) -> None:
+    for x, a, v, steps in RINGS:
+        check_against_spec(x, a, v, steps, "ring", backend)
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_lines_equal_spec(backend: str) -> None:
+    for x, a, v, steps in LINES:
+        check_against_spec(x, a, v, steps, "line", backend)
+
+
+def rotated(x: spec.Config, s: int) -> spec.Config:
+    """x shifted s sites to the right on its ring: site i goes to site i + s."""
+    n = len(x)
+    return tuple(x[(i - s) % n] for i in range(n))
+
+
+def is_rotation(x: spec.Config, y: spec.Config) -> bool:
+    return any(rotated(x, s) == y for s in range(len(x)))
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_time_average_velocity_and_cycle_equal_spec(backend: str) -> None:
+    """Lemma 2.2: the limit velocity; the cycle (t, p, s, D) checked on the spec's orbit:
+    T^(t+p) x = T^t x shifted s sites, no smaller p at t, no smaller t for p, and D the
+    distance all particles cover in those p steps."""
+    for x, a, v, _ in RINGS:
+        ring = impl.Ring.from_config(x, a, v, backend=backend)
+        if not ring.n_particles:
+            with pytest.raises(ModelError, match="^the ring has no particles; the time av"):
+                impl.time_average_velocity(x, a, v, backend=backend)
+            continue
+        expected = spec.time_average_velocity(x, a, v)
+        assert ring.time_average_velocity() == expected
+        assert impl.time_average_velocity(x, a, v, backend=backend) == expected
+        cycle = ring.cycle()
+        assert ring.to_config() == x and ring.time == 0  # the state is left as it was
+        t, p, s, d = cycle.transient, cycle.period, cycle.shift, cycle.distance
+        assert cycle.particles == ring.n_particles and cycle.velocity == expected
+        assert p >= 1 and 0 <= s < len(x)
+        orbit = spec.orbit(x, a, v, t + p)
+        assert orbit[t + p] == rotated(orbit[t], s)
+        assert not any(is_rotation(orbit[t], orbit[t + k]) for k in range(1, p))
+        assert not any(is_rotation(orbit[k], orbit[k + p]) for k in range(t))
+        assert sum(spec.travel(orbit[t], a, v, p)) == d
+
+
+def test_cycle_by_hand() -> None:
+    # 0...0... at a = 1/3: both particles reach velocity 1 after 3 steps (transient 3)
+    # and then move one site a step: the state repeats shifted 1 site after 1 step.
+    for backend in BACKENDS:
+        ring = impl.Ring.from_config(spec.parse("0...0...", "1/3"), "1/3", backend=backend)
+        assert ring.cycle() == (3, 1, 1, 2, 2)
+        assert ring.cycle().velocity == 1
+        # a single particle on a ring of 3 sites, v = 2 (w = 2, a = 1/2): 0 -> 1/2 -> 1 -> 3/2
+        # -> 2 (capped by the gap i_+ - i - 1 = 2) after 4 steps, then 2 sites a step
+        one = impl.Ring.from_config((F(0), H, H), "1/2", 2, backend=backend)
+        assert one.time_average_velocity() == 2
+        assert one.cycle().velocity == 2
+
+
+def test_search_cap_and_its_message() -> None:
+    ring = impl.Ring.from_arrays([0], [0], 1000, "1/7", 1)
+    assert ring.default_steps() == 10**11 // (1 + 64)
+    with pytest.raises(ModelError) as err:
+        ring.time_average_velocity(max_steps=5)
+    assert str(err.value) == (
+        "max_steps: the orbit did not repeat within 5 steps (default impl MAX_WORK // "
+        f"(N + 64) = {10**11 // 65}); pass a larger max_steps"
+    )
+    # a = 1/7: velocity 1 after 7 steps, then the same state one site on after one step
+    assert ring.time_average_velocity(max_steps=8) == 1
+    with pytest.raises(ModelError):
+        ring.time_average_velocity(max_steps=7)
+    assert ring.cycle(max_steps=9) == (7, 1, 1, 1, 1)
+    with pytest.raises(ModelError, match="^max_steps must be a whole number >= 1"):
+        ring.cycle(max_steps=0)
+    empty = impl.Ring.from_arrays([], [], 5, "1/2", 1)
+    with pytest.raises(ModelError, match="^the ring has no particles; the time average velo"):
+        empty.time_average_velocity()
+    with pytest.raises(ModelError, match="^the configuration has no particles; V\\^space"):
+        empty.space_average_velocity()
+    with pytest.raises(ModelError, match="^the configuration has no particles; V\\^space"):
+        empty.space_average_velocity_per_step()
+    assert empty.run(3).time == 3 and empty.n_jams() == 0
+
+
+def test_search_cap_keeps_positions_within_int64() -> None:
+    # positions near 2^62: the cap (INT64_MAX - reach) // [v] is below the default cap
+    length = 2**61
+    ring = impl.Ring.from_arrays([length - 1], [1], length, 1, 1)
+    reach = length - 1 + length
+    assert ring._search_cap(None) == min(ring.default_steps(), INT64_MAX - reach)
+    assert ring._search_cap(10) == 10
+    # v = 2: [v] = 2 halves the room
+    fast = impl.Ring.from_arrays([0, length - 1], [0, 0], length, 1, 2)
+    assert fast._search_cap(None) == min(fast.default_steps(), (INT64_MAX - reach) // 2)
+    assert fast._search_cap(2**62) == INT64_MAX // (2 * 2)
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_batches_equal_spec(backend: str) -> None:
+    by_length: dict[int, list[tuple[spec.Config, F, F, int]]] = {}
+    for row in RINGS:
+        by_length.setdefault(len(row[0]), []).append(row)
+    for rows in by_length.values():
+        for a, v in PARAMS:
+            configs = [x for x, a2, v2, _ in rows if spec.is_admissible(x, v)]
+            if not configs:
+                continue
+            array, units = impl.to_batch(configs, a, v)
+            assert impl.from_batch(array, units.q) == list(configs)
+            for steps in (0, 1, 5):
+                expected = [spec.orbit(x, a, v, steps)[-1] for x in configs]
+                out = impl.batch_run(array, units.p, units.q, units.vq, steps, backend=backend)
+                assert impl.from_batch(out, units.q) == expected
+                unchecked = impl.batch_run(
+                    array, units.p, units.q, units.vq, steps, check=False, backend=backend
+                )
+                assert impl.from_batch(unchecked, units.q) == expected
+            single = impl.batch_step(array, units.p, units.q, units.vq, backend=backend)
+            assert impl.from_batch(single, units.q) == [spec.step(x, a, v) for x in configs]
+            assert impl.from_batch(array, units.q) == list(configs)  # input left as it was
+
+
+def spec_reason(x: spec.Config, v: F) -> str:
+    with pytest.raises(NotAdmissible) as err:
+        spec.check_admissible(x, v, "ring")
+    return str(err.value)
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_inadmissible_batch_rows_get_the_spec_message(backend: str) -> None:
+    # a = 1/3, v = 1 (q = 3): row 0 fine, row 1 the first failing row
+    good = [0, -1, 3, -1, -1]
+    cases = [
+        # velocity 1 at site 0 runs into the particle at site 1
+        ([good, [3, 0, -1, -1, -1]], 1, 0, (F(1), F(0), H, H, H)),
+        # a velocity above v (entry 4 = 4/3 > 1)
+        ([good, [0, -1, 4, -1, -1]], 1, 2, None),
+        # the last particle wraps round onto the first: site 4 + 1 >= 0 + 5
+        ([good, [0, -1, -1, -1, 3]], 1, 4, (F(0), H, H, H, F(1))),
+        # the first row fails, at its last particle
+        ([[0, 0, -1, -1, 3], good], 0, 4, (F(0), F(0), H, H, F(1))),
+    ]
+    for rows, r, site, config in cases:
+        with pytest.raises(NotAdmissible) as err:
+            impl.batch_step(np.array(rows), 1, 3, 3, backend=backend)
+        assert err.value.site == site
+        if config is not None:
+            expected = spec_reason(config, F(1))
+            assert str(err.value) == f"{expected} (row {r} of the batch)"
+        assert str(err.value).endswith(f"(row {r} of the batch)")
+    with pytest.raises(NotAdmissible) as err:
+        impl.batch_step(np.array([good, [0, -2, -1, -1, -1]]), 1, 3, 3, backend=backend)
+    assert err.value.site == 1
+    assert str(err.value).endswith("entry -2 in row 1 is neither -1 (a hole) nor >= 0")
+    # velocity above v: the spec's message (spec.model.velocity_error)
+    with pytest.raises(NotAdmissible) as err:
+        impl.batch_step(np.array([[0, -1, 4, -1, -1]]), 1, 3, 3, backend=backend)
+    with pytest.raises(NotAdmissible) as ref:
+        spec.check_admissible((F(0), H, F(4, 3), H, H), 1)
+    assert str(err.value) == f"{ref.value} (row 0 of the batch)"
+
+
+def test_batch_messages() -> None:
+    x = np.array([[0, -1]])
+    with pytest.raises(ModelError) as err:
+        impl.batch_step(np.array([0, -1]), 1, 3, 3)
+    assert str(err.value) == (
+        "X must be a (B, L) integer array with L >= 1, got shape (2,) of int64"
+    )
+    with pytest.raises(ModelError) as err:
+        impl.batch_step(np.zeros((2, 0), np.int64), 1, 3, 3)
+    assert str(err.value).startswith("X must be a (B, L) integer array with L >= 1, got shape")
+    with pytest.raises(ModelError) as err:
+        impl.batch_step(np.array([[0.0, -1.0]]), 1, 3, 3)
+    assert "got shape (1, 2) of float64" in str(err.value)
+    with pytest.raises(ModelError) as err:
+        impl.batch_step([[0, -1], [0]], 1, 2, 2)
+    assert str(err.value).startswith(
+        "X must be a (B, L) integer array with rows of one length L >= 1 ("
+    )
+    with pytest.raises(ModelError) as err:
+        impl.batch_step(np.array([[0, 2**64 - 1]], dtype=np.uint64), 1, 2, 2)
+    assert str(err.value) == "X: an entry exceeds the int64 limit 2^63 - 1"
+    # unsigned entries that fit are read as they are
+    # a full ring (no -1 in uint64): velocities 0, 1/2, 1/2 at a = 1/2
+    ok = impl.batch_step(np.array([[0, 1, 1]], dtype=np.uint64), 1, 2, 2)
+    assert ok.dtype == np.int64
+    assert impl.from_batch(ok, 2) == [spec.step((F(0), F(1, 2), F(1, 2)), "1/2")]
+    for bad, name in (((0, 3, 3), "p"), ((1, 0, 3), "q"), ((1, 3, 0), "vq")):
+        with pytest.raises(ModelError) as err:
+            impl.batch_step(x, *bad)
+        assert str(err.value).startswith(f"{name} must be a whole number >= 1")
+    with pytest.raises(ModelError) as err:
+        impl.to_batch([], "1/2")
+    assert str(err.value) == "configs must be one or more rings of one length L >= 1"
+    with pytest.raises(ModelError) as err:
+        impl.to_batch([(F(0), H), (F(0),)], "1/2")
+    assert str(err.value) == "configs must be one or more rings of one length L >= 1"
+    with pytest.raises(ModelError) as err:
+        impl.to_batch([(F(0),)], 0)
+    assert str(err.value).startswith("a must be positive")
+    with pytest.raises(ModelError) as err:
+        impl.to_batch([(F(0),)], 1, 0)
+    assert str(err.value).startswith("v must be positive")
+    with pytest.raises(ModelError) as err:
+        impl.from_batch(x, 0)
+    assert str(err.value).startswith("q must be a whole number >= 1")
+    assert impl.from_batch(np.array([[3, -1, 0]]), 3) == [(F(1), H, F(0))]
+    assert impl.from_batch(np.array([[2, -1]]), 4) == [(F(1, 2), H)]
+
+
+def test_batch_runs_in_chunks(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A run longer than one chunk gives the same result as the spec."""
+    from blank_traffic.impl import batch
+
+    monkeypatch.setattr(batch, "CHUNK_STEPS", 3)
+    x = spec.parse("0..0.", "1/2")
+    array, units = impl.to_batch([x], "1/2")
+    for steps in (2, 3, 7):
+        out = impl.batch_run(array, units.p, units.q, units.vq, steps)
+        assert impl.from_batch(out, units.q) == [spec.orbit(x, "1/2", 1, steps)[-1]]
+
+
+def test_state_runs_in_chunks(monkeypatch: pytest.MonkeyPatch) -> None:
+    import sys
+
+    monkeypatch.setattr(sys.modules["blank_traffic.impl.state"], "CHUNK_STEPS", 3)
+    for backend in BACKENDS:
+        for x, a, v, _ in RINGS[:6] + [(y, b, w, 0) for y, b, w, _ in LINES[:6]]:
+            boundary = "ring" if any(x is r[0] for r in RINGS) else "line"
+            steps = 8
+            got = impl.state(x, a, v, boundary, backend).run(steps, record=True)
+            orbit = spec.orbit(x, a, v, steps, boundary)
+            assert got.to_config() == orbit[-1]
+            assert got.jams_per_step.tolist() == [len(spec.jams(s, boundary)) for s in orbit[1:]]
+
+
+def test_units() -> None:
+    u = make_units(F(2, 3), F(3, 2), 6)
+    assert u == Units(4, 6, 9)
+    assert (u.a, u.v, u.dmax) == (F(2, 3), F(3, 2), 1)
+    assert Units(1, 2, 4).dmax == 2 and Units(1, 3, 2).dmax == 0
+    with pytest.raises(ModelError) as err:
+        make_units(F(1, 2), F(1), 3)
+    assert str(err.value) == "q = 3 is not a multiple of the denominators of a = 1/2, v = 1"
+    with pytest.raises(ModelError) as err:
+        make_units(F(1, 3), F(1, 2), 3)
+    assert str(err.value) == "q = 3 is not a multiple of the denominators of a = 1/3, v = 1/2"
+    with pytest.raises(ModelError) as err:
+        make_units(F(1), F(1), 2**63)
+    assert str(err.value) == (
+        f"q (the common denominator of a, v and the velocities) = {2**63} exceeds the int64 "
+        "limit 2^63 - 1; use a, v and velocities with smaller denominators"
+    )
+    # v q + a q at the limit is accepted, one more refused
+    assert make_units(F(1), F(INT64_MAX - 1), 1).vq == INT64_MAX - 1
+    with pytest.raises(ModelError) as err:
+        make_units(F(2), F(INT64_MAX - 1), 1)
+    assert str(err.value) == (
+        f"v q + a q (a velocity after acceleration, in units 1/q) = {2**63} exceeds the "
+        "int64 limit 2^63 - 1; use a, v and velocities with smaller denominators"
+    )
+    assert check_int64(INT64_MAX, "w", "f") == INT64_MAX
+    with pytest.raises(ModelError):
+        check_int64(INT64_MAX + 1, "w", "f")
+    assert impl.Ring.from_config((F(1, 5), H, F(1, 3), H), "1/2").units.q == 30
+
+
+@pytest.mark.parametrize(("q", "vq"), [(1, 1), (2, 2), (3, 3), (6, 9), (7, 21), (12, 40)])
+def test_magic_division_is_exact_and_used(q: int, vq: int) -> None:
+    """[x / q] = (x m) >> k for 0 <= x <= v q, and the multiply is used when it fits."""
+    m, k = Units(1, q, vq).magic()
+    assert m > 0 and 0 < k <= 62 and vq * m <= INT64_MAX
+    assert all((x * m) >> k == x // q for x in range(vq + 1))
+
+
+def test_magic_falls_back_to_division() -> None:
+    assert Units(1, 3, 2**61).magic() == (0, 0)  # k = 63 > 62
+    big = 2**31 + 1  # vq q has 63 bits: k = 63 > 62
+    assert Units(1, big, big).magic() == (0, 0)
+    assert Units(1, 1, 2**61).magic() == (0, 0)  # k = 62 but m vq = 2^123 leaves int64
+    q = 2**30 + 3
+    m, k = Units(1, q, q).magic()
+    assert k <= 62 and m > 0
+    assert all((x * m) >> k == x // q for x in (0, 1, q - 1, q))
+
+
+def test_check_run_limits() -> None:
+    # positions near the top of int64: reach + L + steps [v] must fit
+    length = 2**62
+    ring = impl.Ring.from_arrays([length - 2], [0], length, 1, 1)
+    ring.run(1)  # (2^62 - 2) + 2^62 + 1 = 2^63 - 1 fits; the velocity becomes 1
+    ring.run(1)  # the particle moves to 2^62 - 1
+    assert ring.positions.tolist() == [length - 1]
+    with pytest.raises(ModelError) as err:
+        ring.run(1)
+    assert str(err.value) == (
+        f"steps: a position after 1 more steps = {2**63} exceeds the int64 limit 2^63 - 1; "
+        "run fewer steps, or restart from to_config() with positions near 0"
+    )
+    line = impl.Line.from_arrays([0], [0], 10, 1, 1)
+    with pytest.raises(ModelError) as err:
+        line.run(INT64_MAX)
+    assert str(err.value).startswith("steps: a position after")
+    # the line span: reach + 1 + steps [v] times q must fit
+    half = impl.Line.from_arrays([0], [0], 2, "1/2", 1)
+    with pytest.raises(ModelError) as err:
+        half._check_run(2**62)
+    assert str(err.value) == (
+        f"line span * q (a gap in units 1/q, q = 2) = {(2**62 + 1) * 2} exceeds the int64 "
+        "limit 2^63 - 1; use a shorter line span or velocities, a and v with smaller "
+        "denominators"
+    )
+    half._check_run(2**62 - 2)  # (2^62 - 1) * 2 fits
+
+
+def test_ring_gap_limit() -> None:
+    with pytest.raises(ModelError) as err:
+        impl.Ring.from_arrays([0], [0], 2**62, "1/2", 1)
+    assert str(err.value) == (
+        f"length * q (a gap in units 1/q, q = 2) = {2**63} exceeds the int64 limit 2^63 - 1; "
+        "use a shorter length or velocities, a and v with smaller denominators"
+    )
+    impl.Line.from_arrays([0], [0], 2**62, "1/2", 1)  # no ring gap on the line
+    with pytest.raises(ModelError) as err:
+        impl.Ring.from_arrays([0], [0], 2**62 + 1, 1, 1)
+    assert str(err.value) == f"length = {2**62 + 1} exceeds 2^62; use a shorter ring or window"
+    assert impl.Ring.from_arrays([0], [0], 2**62, 1, 1).length == 2**62
+
+
+def test_from_arrays_messages_and_scaling() -> None:
+    ring = impl.Ring
+    with pytest.raises(ModelError) as err:
+        ring.from_arrays([0, 1], [0], 4, "1/2")
+    assert str(err.value) == (
+        "positions has 2 entries but velocities 1; give one velocity per particle"
+    )
+    with pytest.raises(ModelError) as err:
+        ring.from_arrays([0, 4], [0, 0], 4, "1/2")
+    assert str(err.value) == "positions[1] = 4 is not a site 0..3"
+    with pytest.raises(ModelError) as err:
+        ring.from_arrays([-1, 2], [0, 0], 4, "1/2")
+    assert str(err.value) == "positions[0] = -1 is not a site 0..3"
+    with pytest.raises(ModelError) as err:
+        ring.from_arrays([0, 2, 2], [0, 0, 0], 4, "1/2")
+    assert str(err.value) == (
+        "positions must increase: positions[2] = 2 follows 2; sort them and drop repeats"
+    )
+    with pytest.raises(ModelError) as err:
+        ring.from_arrays([[0]], [[0]], 4, "1/2")
+    assert str(err.value) == (
+        "positions must be a 1-D array of integers within int64, got shape (1, 1) of int64"
+    )
+    with pytest.raises(ModelError) as err:
+        ring.from_arrays([0], [0.5], 4, "1/2")
+    assert str(err.value).startswith("velocities must be a 1-D array of integers within int64")
+    with pytest.raises(ModelError) as err:
+        ring.from_arrays([0, [1]], [0, 0], 4, "1/2")
+    assert str(err.value).startswith("positions: cannot read as integers (")
+    with pytest.raises(ModelError) as err:
+        ring.from_arrays(np.array([0, 2**64 - 1], np.uint64), [0, 0], 2**62, "1/2")
+    assert str(err.value) == "positions: an entry exceeds the int64 limit 2^63 - 1"
+    assert ring.from_arrays(np.array([0, 2], np.uint64), [0, 0], 4, "1/2").sites.tolist() == [0, 2]
+    with pytest.raises(ModelError) as err:
+        ring.from_arrays([0], [0], 4, "1/2", 1, scale=0)
+    assert str(err.value).startswith("scale must be a whole number >= 1")
+    with pytest.raises(ModelError) as err:
+        ring.from_arrays([0], [0], 4, "1/2", 1, scale=2**63)
+    assert str(err.value) == (
+        f"scale = {2**63} exceeds the int64 limit 2^63 - 1; use a smaller scale"
+    )
+    with pytest.raises(ModelError) as err:
+        ring.from_arrays([0], [0], -1, "1/2")
+    assert str(err.value).startswith("length must be a whole number")
+    # velocity above v, in the spec's words; at v exactly it is admissible
+    with pytest.raises(NotAdmissible) as err:
+        ring.from_arrays([0], [3], 9, "1/2", 1, scale=2)
+    with pytest.raises(NotAdmissible) as ref:
+        spec.check_admissible((F(3, 2),) + (H,) * 8, 1)
+    assert str(err.value) == str(ref.value)
+    assert ring.from_arrays([0], [3], 9, "1/2", "3/2", scale=2).to_config()[0] == F(3, 2)
+    with pytest.raises(NotAdmissible) as err:
+        ring.from_arrays([0, 1], [1, 0], 4, "1/2")
+    with pytest.raises(NotAdmissible) as ref:
+        spec.check_admissible((F(1), F(0), H, H), 1)
+    assert str(err.value) == str(ref.value)
+    # a common factor of the scale and the velocities is taken out: q = 2, not 12
+    built = ring.from_arrays([0, 3], [6, 0], 6, "1/2", 1, scale=12)
+    assert built.units == Units(1, 2, 2)
+    assert built.velocities.tolist() == [1, 0]
+    assert built.to_config() == (F(1, 2), H, H, F(0), H, H)
+    third = ring.from_arrays([0, 3], [4, 0], 6, "1/2", 1, scale=12)
+    assert third.units == Units(3, 6, 6) and third.velocities.tolist() == [2, 0]
+    assert ring.from_arrays([], [], 3, "1/2").units == Units(1, 2, 2)
+    with pytest.raises(ModelError, match="^a must be positive"):
+        ring.from_arrays([0], [0], 3, 0)
+    with pytest.raises(ModelError, match="^v must be positive"):
+        ring.from_arrays([0], [0], 3, 1, 0)
+
+
+def test_from_config_paths_agree() -> None:
+    """The fast check and the spec's own give the same state and the same errors."""
+    x = (F(1, 2), H, 1, H, H, F(0))
+    fast = impl.Ring.from_config(x, "1/2")
+    slow = impl.Ring.from_config(("1/2", -1, "1", -1, -1, "0"), "1/2")
+    assert fast.units == slow.units == Units(1, 2, 2)
+    assert fast.to_config() == slow.to_config() == spec.check_admissible(x, 1)
+    gen = impl.Ring.from_config(iter(x), "1/2")
+    assert gen.to_config() == fast.to_config()
+    for bad in [(F(2), H, H), (F(1), F(0)), (F(-2), H), (F(1, 2), F(0), H)]:
+        for boundary in ("ring", "line"):
+            try:
+                expected = str(spec.check_admissible(bad, 1, boundary))
+            except ModelError as err:
+                expected = str(err)
+                with pytest.raises(ModelError) as got:
+                    impl.state(bad, "1/2", 1, boundary)
+                assert str(got.value) == expected
+            else:
+                assert impl.state(bad, "1/2", 1, boundary).to_config() == tuple(bad)
+    # the last particle on the line may run past the window
+    assert impl.Line.from_config((F(0), F(1)), "1/2").to_config() == (F(0), F(1))
+
+
+def test_quick_particles_only_takes_what_it_can_check() -> None:
+    from blank_traffic.impl.state import quick_particles
+
+    a, v = F(1, 2), F(1)
+    assert quick_particles((F(1, 2), H, 1, H), a, v, "ring") == ([0, 2], [1, 2], Units(1, 2, 2))
+    assert quick_particles((F(0), F(1)), a, v, "line") == ([0, 1], [0, 2], Units(1, 2, 2))
+    assert quick_particles((F(0), F(1)), a, v, "ring") is None  # not admissible
+    assert quick_particles(("0", H), a, v, "ring") is None  # not a Fraction or int
+    assert quick_particles((F(-2), H), a, v, "ring") is None
+    assert quick_particles((F(2), H, H, H), a, v, "ring") is None  # above v
+    assert quick_particles((F(1), H, H), a, v, "ring") == ([0], [2], Units(1, 2, 2))
+    assert quick_particles((F(0), H), a, v, "torus") is None
+    assert quick_particles(iter([F(0)]), a, v, "ring") is None
+    assert quick_particles((H, H), a, v, "ring") == ([], [], Units(1, 2, 2))
+
+
+def test_copy_is_independent() -> None:
+    x = spec.parse("01..1.0.", "1/2")
+    ring = impl.Ring.from_config(x, "1/2").run(2, record=True)
+    twin = ring.copy()
+    assert twin.time == 2 and twin.travel.tolist() == ring.travel.tolist()
+    assert twin.jams_per_step.tolist() == ring.jams_per_step.tolist()
+    assert twin.space_average_velocity_per_step() == ring.space_average_velocity_per_step()
+    assert twin.backend == ring.backend and twin.units == ring.units
+    twin.run(3, record=True)
+    assert ring.time == 2 and twin.time == 5
+    assert ring.to_config() == spec.orbit(x, "1/2", 1, 2)[-1]
+    assert twin.to_config() == spec.orbit(x, "1/2", 1, 5)[-1]
+    assert twin.travel.tolist() == list(spec.travel(x, "1/2", 1, 5))
+    assert ring.travel.tolist() == list(spec.travel(x, "1/2", 1, 2))
+    assert len(ring.jams_per_step) == 2 and len(twin.jams_per_step) == 5
+
+
+def test_records_accumulate_over_runs() -> None:
+    x = spec.parse("0.0...", "1/2")
+    ring = impl.Ring.from_config(x, "1/2")
+    ring.run(2, record=True).run(3).run(1, record=True)
+    orbit = spec.orbit(x, "1/2", 1, 6)
+    assert ring.jams_per_step.tolist() == [len(spec.jams(orbit[t])) for t in (1, 2, 6)]
+    assert ring.space_average_velocity_per_step() == [
+        spec.space_average_velocity(orbit[t]) for t in (1, 2, 6)
+    ]
+    with pytest.raises(ModelError) as err:
+        ring.run(10, record=True, max_memory=100)
+    assert "run(record=True) of 10 steps" in str(err.value)
+    ring.run(6, record=True, max_memory=96)  # 16 bytes a step: 96 fits
+    assert ring.time == 12
+    assert impl.Ring.from_config(x, "1/2").jams_per_step.tolist() == []
+    with pytest.raises(ModelError) as err:
+        ring.to_config(max_memory=10)
+    assert "to_config() of 6 sites" in str(err.value)
+
+
+def test_backends() -> None:
+    assert impl.available() == ("numba", "numpy")
+    assert numba_kernels() is not None and numba_kernels().name == "numba"
+    assert numpy_kernels().name == "numpy"
+    assert impl.kernels("numpy").name == "numpy"
+    assert impl.kernels("numba").name == "numba"
+    assert impl.kernels("numpy").run.__module__.endswith("_numpy")
+    assert impl.kernels("numba").batch_violation is numba_kernels().batch_violation
+    k = numpy_kernels()
+    from blank_traffic.impl import _numpy
+
+    assert (k.run, k.stats, k.ring_period, k.ring_transient, k.batch_run, k.batch_violation) == (
+        _numpy.run,
+        _numpy.stats,
+        _numpy.ring_period,
+        _numpy.ring_transient,
+        _numpy.batch_run,
+        _numpy.batch_violation,
+    )
+    ring = impl.Ring.from_config((F(0), H), "1/2", backend="numpy")
+    assert ring.backend == "numpy" and ring.kernels.name == "numpy"
+    assert impl.Ring.from_config((F(0), H), "1/2").backend == "auto"
+    with pytest.raises(ModelError) as err:
+        impl.kernels("cuda")
+    assert str(err.value) == "backend must be one of auto, numba, numpy, got 'cuda'"
+
+
+def test_backend_environment(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("BLANK_TRAFFIC_BACKEND", "numpy")
+    assert impl.kernels().name == "numpy"
+    assert impl.kernels("numba").name == "numba"
+    monkeypatch.setenv("BLANK_TRAFFIC_BACKEND", "numba")
+    assert impl.kernels().name == "numba"
+    monkeypatch.setenv("BLANK_TRAFFIC_BACKEND", "gpu")
+    with pytest.raises(ModelError) as err:
+        impl.kernels()
+    assert str(err.value) == "BLANK_TRAFFIC_BACKEND must be one of auto, numba, numpy, got 'gpu'"
+    monkeypatch.delenv("BLANK_TRAFFIC_BACKEND")
+    assert impl.kernels().name == "numba"
+
+
+def test_backend_without_numba(monkeypatch: pytest.MonkeyPatch) -> None:
+    from blank_traffic.impl import backend
+
+    monkeypatch.setattr(backend, "numba_kernels", lambda: None)
+    monkeypatch.delenv("BLANK_TRAFFIC_BACKEND", raising=False)
+    assert backend.available() == ("numpy",)
+    assert backend.kernels().name == "numpy"
+    with pytest.raises(ModelError) as err:
+        backend.kernels("numba")
+    assert str(err.value) == "backend 'numba' needs numba; pip install numba or use 'numpy'"
+
+
+def test_api_checks_in_the_spec_order() -> None:
+    x = (F(0), H)
+    with pytest.raises(ModelError, match="^a must be positive"):
+        impl.state(x, 0, 0)
+    with pytest.raises(ModelError, match="^v must be positive"):
+        impl.state(x, 1, 0, "torus")
+    with pytest.raises(ModelError, match="^boundary must be 'ring' or 'line'"):
+        impl.state(x, 1, 1, "torus")
+    with pytest.raises(ModelError, match="^steps must be a whole number"):
+        impl.run(x, 0, 1, -1)
+    assert isinstance(impl.state(x, 1), impl.Ring)
+    assert isinstance(impl.state(x, 1, boundary="line"), impl.Line)
+    assert impl.run(x, "1/2") == spec.step(x, "1/2")
+    assert impl.run(x, "1/2", 2, 0) == x
+    assert impl.step((F(0), F(0)), "1/2", 1, "line") == spec.step((F(0), F(0)), "1/2", 1, "line")
+    assert impl.time_average_velocity(x, "1/2", max_steps=10) == 1  # 0 -> 1/2 -> 1, then 1
+    with pytest.raises(ModelError, match="^max_steps:"):
+        impl.time_average_velocity(x, "1/2", max_steps=1)
+
+
+def test_numpy_kernel_stats_by_hand() -> None:
+    from blank_traffic.impl import _numpy
+
+    # ring 0 1 . . 1 . 0 . (a = 1/2, q = 2): [x_i] sum 0 + 0 + 0 + 0 ... velocities 0, 1/2, 1/2, 0
+    pos = np.array([0, 1, 4, 6], np.int64)
+    vel = np.array([0, 1, 1, 0], np.int64)
+    # jams start at particles with x < 1 whose left neighbour site is a hole: sites 0
+    # (left of 0 is site 7, a hole), 4, 6; site 1 has site 0 occupied
+    assert _numpy.stats(pos, vel, 8, True, 2) == (0, 3)
+    assert _numpy.stats(pos, np.array([2, 1, 2, 0], np.int64), 8, True, 2) == (2, 1)
+    line = np.array([0, 1], np.int64)
+    assert _numpy.stats(line, np.array([0, 0], np.int64), 2, False, 2) == (0, 1)
+    wrap = np.array([1, 7], np.int64)  # on the ring, site 0 left of site 1 is a hole
+    assert _numpy.stats(wrap, np.array([0, 0], np.int64), 8, True, 1) == (0, 2)
+    full = np.array([0, 1], np.int64)  # a full ring of 2: no hole left of anyone
+    assert _numpy.stats(full, np.array([0, 0], np.int64), 2, True, 1) == (0, 0)
+    empty = np.empty(0, np.int64)
+    assert _numpy.stats(empty, empty, 3, True, 1) == (0, 0)

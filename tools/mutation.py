@@ -52,7 +52,10 @@ TESTS = {
         "tests/test_impl_errors.py",
         "tests/test_mutants_spec.py",
     ],
-    "impl": ["tests/test_impl.py", "tests/test_impl_errors.py", "tests/test_mutants_impl.py"],
+    # test_impl.py's Hypothesis properties take about 4 s a mutant (1856 mutants: two hours
+    # on one core); test_mutants_impl.py holds impl against the spec on a fixed table of
+    # inputs (both backends, rings, lines, batches, cycles) in about 5 s for all mutants.
+    "impl": ["tests/test_impl_errors.py", "tests/test_mutants_impl.py"],
     "proofs": ["tests/test_proofs_encode.py", "tests/test_mutants_proofs.py"],
 }
 TESTS["all"] = sorted({t for name in ("spec", "impl", "proofs") for t in TESTS[name]})
