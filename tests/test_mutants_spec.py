@@ -11,6 +11,7 @@ from fractions import Fraction as F
 
 import pytest
 from blank_traffic.spec import HOLE, ModelError, NotAdmissible, parse
+from blank_traffic.spec.params import whole
 
 from blank_traffic import spec
 
@@ -141,3 +142,142 @@ def test_lifetime_by_theorem_agrees_with_the_dynamics_where_it_holds(
     n, m = jam
     assert spec.lifetime(x, n, m, a, horizon=200) == tau
     assert spec.lifetime_by_theorem(x, n, m, a) == tau
+
+
+# --- exact messages: every parameter name a message shows (the "message" survivors) ------
+#
+# The expected text of a bad a, v or number is the spec's own message for that parameter
+# name (spec.positive / spec.to_fraction called with the name the docstring gives), so the
+# table checks which name each function passes, exactly, whatever the wording of
+# positive's message; the function-specific messages are written out.
+
+
+def message(call) -> str:
+    with pytest.raises(ModelError) as err:
+        call()
+    return str(err.value)
+
+
+def bad(value: object, name: str, check=spec.positive) -> str:
+    return message(lambda: check(value, name))
+
+
+P = ((0, F(0)),)  # one signed particle at site 0, velocity 0
+EXACT = [
+    # a = 0 where a is the acceleration
+    ("step a", lambda: spec.step(X, 0), bad(0, "a")),
+    ("orbit a", lambda: spec.orbit(X, 0), bad(0, "a")),
+    ("accelerate a", lambda: spec.accelerate(X, 0), bad(0, "a")),
+    ("travel a", lambda: spec.travel(X, 0), bad(0, "a")),
+    ("time_average_velocity a", lambda: spec.time_average_velocity(X, 0), bad(0, "a")),
+    ("parse a", lambda: spec.parse("0.", 0), bad(0, "a")),
+    ("parse_signed a", lambda: spec.parse_signed("0.", 0), bad(0, "a")),
+    ("render a", lambda: spec.render((F(0), H), 0), bad(0, "a")),
+    ("render_signed a", lambda: spec.render_signed(P, 0, 0, 1), bad(0, "a")),
+    ("signed_step a", lambda: spec.signed_step(P, 0), bad(0, "a")),
+    ("w a", lambda: spec.w(0, 0), bad(0, "a")),
+    ("weight a", lambda: spec.weight(X, 0, 1, 0), bad(0, "a")),
+    ("jam_history a", lambda: list(spec.jam_history(X, 0, 0, 0, 1, 1)), bad(0, "a")),
+    ("lifetime a", lambda: spec.lifetime(X, 0, 0, 0), bad(0, "a")),
+    ("lifetime_by_theorem a", lambda: spec.lifetime_by_theorem(X, 0, 0, 0), bad(0, "a")),
+    ("basin_by_theorem a", lambda: spec.basin_by_theorem(X, 0, 0, 0), bad(0, "a")),
+    ("basin_by_dynamics a", lambda: spec.basin_by_dynamics(X, 0, 0, 0), bad(0, "a")),
+    ("gamma1 a", lambda: spec.gamma1(0), bad(0, "a")),
+    ("fundamental_diagram a", lambda: spec.fundamental_diagram("1/2", 0), bad(0, "a")),
+    # v = 0 where v is the maximal velocity
+    ("step v", lambda: spec.step(X, "1/2", 0), bad(0, "v")),
+    ("orbit v", lambda: spec.orbit(X, "1/2", 0), bad(0, "v")),
+    ("accelerate v", lambda: spec.accelerate(X, "1/2", 0), bad(0, "v")),
+    ("travel v", lambda: spec.travel(X, "1/2", 0), bad(0, "v")),
+    ("time_average_velocity v", lambda: spec.time_average_velocity(X, "1/2", 0), bad(0, "v")),
+    ("is_admissible v", lambda: spec.is_admissible(X, 0), bad(0, "v")),
+    ("check_admissible v", lambda: spec.check_admissible(X, 0), bad(0, "v")),
+    ("signed_admissible v", lambda: spec.signed_admissible(P, 0), bad(0, "v")),
+    ("signed_step v", lambda: spec.signed_step(P, "1/2", 0), bad(0, "v")),
+    ("jam_history v", lambda: list(spec.jam_history(X, 0, 0, "1/2", 0, 1)), bad(0, "v")),
+    ("lifetime v", lambda: spec.lifetime(X, 0, 0, "1/2", 0), bad(0, "v")),
+    ("basin_by_dynamics v", lambda: spec.basin_by_dynamics(X, 0, 0, "1/2", 0), bad(0, "v")),
+    ("gamma1 v", lambda: spec.gamma1("1/2", 0), bad(0, "v")),
+    ("gamma2 v", lambda: spec.gamma2(0), bad(0, "v")),
+    ("fundamental_diagram v", lambda: spec.fundamental_diagram("1/2", 1, 0), bad(0, "v")),
+    # numbers that are not numbers, named as the docstrings say
+    ("w z", lambda: spec.w("x", "1/2"), bad("x", "z", spec.to_fraction)),
+    ("rho", lambda: spec.fundamental_diagram("x", "1/2"), bad("x", "rho", spec.to_fraction)),
+    (
+        "signed velocity",
+        lambda: spec.signed_step(((0, "x"),), "1/2"),
+        bad("x", "site 0 velocity", spec.to_fraction),
+    ),
+    (
+        "signed site",
+        lambda: spec.signed_step((("x", 0),), "1/2"),
+        bad("x", "particle 0: site", lambda value, name: whole(value, name, None)),
+    ),
+    # the function-specific messages, written out
+    (
+        "signed pair",
+        lambda: spec.signed_step(((0, 0, 0),), "1/2"),
+        "particle 0: expected a (site, velocity) pair, got (0, 0, 0)",
+    ),
+    (
+        "signed pair k",
+        lambda: spec.signed_step(((0, 0), (2, 0), "ab"), "1/2"),
+        "particle 2: expected a (site, velocity) pair, got 'ab'",
+    ),
+    (
+        "token",
+        lambda: spec.parse("0x.", "1/2"),
+        "site 1: cannot read token 'x'; use '.', an integer, 'a', or a rational like '3/4'",
+    ),
+    (
+        "token 01",
+        lambda: spec.parse("0 01", "1/2"),
+        "site 1: cannot read token '01'; use '.', an integer, 'a', or a rational like '3/4'",
+    ),
+    (
+        "token -0",
+        lambda: spec.parse_signed("0 -0", "1/2"),
+        "site 1: cannot read token '-0'; use '.', an integer, 'a', or a rational like '3/4'",
+    ),
+    (
+        "negative velocity",
+        lambda: spec.parse("0-1", "1/2"),
+        "site 1: negative velocity '-1'; configurations have velocities >= 0 "
+        "(use parse_signed for the signed dynamics of Section 1)",
+    ),
+    ("weight empty", lambda: spec.weight(X, 3, 2, "1/2"), "segment x[3, 2] is empty; W needs n <= m"),
+    (
+        "no particles",
+        lambda: spec.space_average_velocity((H, H)),
+        "the configuration has no particles; V^space needs at least one",
+    ),
+    (
+        "ring without particles",
+        lambda: spec.time_average_velocity((H, H), "1/2"),
+        "the ring has no particles; the time average velocity needs one",
+    ),
+]
+
+
+@pytest.mark.parametrize(("call", "expected"), [e[1:] for e in EXACT], ids=[e[0] for e in EXACT])
+def test_exact_messages(call, expected: str) -> None:
+    assert message(call) == expected
+
+
+def test_positive_and_to_fraction_messages_written_out() -> None:
+    """The wording the table above takes from the spec, written out once."""
+    assert bad(0, "a") == "a must be positive, got 0; pass e.g. a=1 or a='1/2'"
+    assert bad("-1/2", "v") == "v must be positive, got -1/2; pass e.g. v=1 or v='1/2'"
+    assert bad("x", "z", spec.to_fraction) == (
+        "z: cannot read 'x' as a number; write e.g. '1/3', '2' or '0.25' (ASCII digits)"
+    )
+
+
+def test_jams_read_the_ring_round() -> None:
+    # x = 0 . 0 0: on the ring site 0's left neighbour is site 3 (a particle), so the only
+    # jam starts at site 2 and runs round through site 0 to the hole at site 1 (m = 4);
+    # on the line site -1 is a hole: jams [0, 0] and [2, 3]
+    x = (F(0), H, F(0), F(0))
+    assert spec.jams(x, "ring") == ((2, 4),)
+    assert spec.jams(x, "line") == ((0, 0), (2, 3))
+    assert spec.jams(x) == ((0, 0), (2, 3))  # the default is the line
