@@ -14,11 +14,11 @@ from fractions import Fraction as F
 
 import numpy as np
 import pytest
-
-from blank_traffic import impl, spec
 from blank_traffic.impl.backend import numba_kernels, numpy_kernels
 from blank_traffic.impl.units import INT64_MAX, Units, check_int64, make_units
 from blank_traffic.spec import HOLE, ModelError, NotAdmissible
+
+from blank_traffic import impl, spec
 
 H = HOLE
 BACKENDS = impl.available()
@@ -90,7 +90,9 @@ def check_against_spec(x: spec.Config, a: F, v: F, steps: int, boundary: str, ba
     # the same state from particle arrays (velocities times 6, all multiples of 1/6)
     sites = [i for i, xi in enumerate(x) if xi != H]
     kind = impl.Ring if boundary == "ring" else impl.Line
-    built = kind.from_arrays(sites, [int(x[i] * 6) for i in sites], len(x), a, v, 6, backend=backend)
+    built = kind.from_arrays(
+        sites, [int(x[i] * 6) for i in sites], len(x), a, v, 6, backend=backend
+    )
     assert built.to_config() == x
     assert built.run(steps).to_config() == orbit[-1]
     return state

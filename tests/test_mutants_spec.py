@@ -245,7 +245,11 @@ EXACT = [
         "site 1: negative velocity '-1'; configurations have velocities >= 0 "
         "(use parse_signed for the signed dynamics of Section 1)",
     ),
-    ("weight empty", lambda: spec.weight(X, 3, 2, "1/2"), "segment x[3, 2] is empty; W needs n <= m"),
+    (
+        "weight empty",
+        lambda: spec.weight(X, 3, 2, "1/2"),
+        "segment x[3, 2] is empty; W needs n <= m",
+    ),
     (
         "no particles",
         lambda: spec.space_average_velocity((H, H)),

@@ -13,7 +13,7 @@ on sys.path, ahead of the editable install's finder, so the tests import the mut
 The mutmut settings are [tool.mutmut] in pyproject.toml (paths relative to the staged
 tree); ``TARGET`` narrows ``only_mutate`` to one part.
 
-    python tools/mutation.py spec|impl|proofs|all [--max-children N]
+    python tools/mutation.py spec|impl|proofs|all [--max-children N] [--mutants NAME ...]
 
 Writes results-TARGET.txt in build/mutation (every mutant and its status) and prints the
 counts, the score and the wall time.  Killed means a test failed, timed out, or the
@@ -115,6 +115,13 @@ def main() -> int:
     parser.add_argument("target", choices=sorted(TARGETS))
     parser.add_argument("--max-children", type=int, default=1)
     parser.add_argument("--fresh", action="store_true", help="forget earlier results")
+    parser.add_argument(
+        "--mutants",
+        nargs="+",
+        default=[],
+        help="run only these mutants (names as mutmut prints them, globs allowed), e.g. the "
+        "survivors of an earlier run after adding tests",
+    )
     args = parser.parse_args()
     if args.fresh and (STAGE / "mutants").exists():
         shutil.rmtree(STAGE / "mutants")
@@ -122,7 +129,9 @@ def main() -> int:
     mutmut = Path(sys.executable).parent / "mutmut"
     start = time.monotonic()
     run = subprocess.run(
-        [str(mutmut), "run", "--max-children", str(args.max_children)], cwd=STAGE, check=False
+        [str(mutmut), "run", "--max-children", str(args.max_children), *args.mutants],
+        cwd=STAGE,
+        check=False,
     )
     elapsed = time.monotonic() - start
     listing = subprocess.run(
