@@ -29,6 +29,7 @@ PARAMS = [
     (F(1), F(3)),
     (F(3, 2), F(2)),
     (F(1, 4), F(1, 2)),
+    (F(1), F(1)),  # q = 1, v q = 1: the cycle codes gap (v q + 1) + velocity at their smallest
 ]
 
 
@@ -160,8 +161,9 @@ def test_cycle_by_hand() -> None:
         assert one.cycle().velocity == 2
 
 
-def test_search_cap_and_its_message() -> None:
-    ring = impl.Ring.from_arrays([0], [0], 1000, "1/7", 1)
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_search_cap_and_its_message(backend: str) -> None:
+    ring = impl.Ring.from_arrays([0], [0], 1000, "1/7", 1, backend=backend)
     assert ring.default_steps() == 10**11 // (1 + 64)
     with pytest.raises(ModelError) as err:
         ring.time_average_velocity(max_steps=5)
@@ -174,9 +176,15 @@ def test_search_cap_and_its_message() -> None:
     with pytest.raises(ModelError):
         ring.time_average_velocity(max_steps=7)
     assert ring.cycle(max_steps=9) == (7, 1, 1, 1, 1)
+    with pytest.raises(ModelError, match="^max_steps: the orbit did not repeat within 5 steps"):
+        ring.cycle(max_steps=5)
+    # a state that repeats (shifted) after its first step: found with a budget of one step
+    moving = impl.Ring.from_config((F(1), H), 1, backend=backend)
+    assert moving.time_average_velocity(max_steps=1) == 1
+    assert moving.cycle(max_steps=1) == (0, 1, 1, 1, 1)
     with pytest.raises(ModelError, match="^max_steps must be a whole number >= 1"):
         ring.cycle(max_steps=0)
-    empty = impl.Ring.from_arrays([], [], 5, "1/2", 1)
+    empty = impl.Ring.from_arrays([], [], 5, "1/2", 1, backend=backend)
     with pytest.raises(ModelError, match="^the ring has no particles; the time average velo"):
         empty.time_average_velocity()
     with pytest.raises(ModelError, match="^the configuration has no particles; V\\^space"):
@@ -544,7 +552,7 @@ def test_quick_particles_only_takes_what_it_can_check() -> None:
 
 def test_copy_is_independent() -> None:
     x = spec.parse("01..1.0.", "1/2")
-    ring = impl.Ring.from_config(x, "1/2").run(2, record=True)
+    ring = impl.Ring.from_config(x, "1/2", backend="numpy").run(2, record=True)
     twin = ring.copy()
     assert twin.time == 2 and twin.travel.tolist() == ring.travel.tolist()
     assert twin.jams_per_step.tolist() == ring.jams_per_step.tolist()
@@ -670,3 +678,117 @@ def test_numpy_kernel_stats_by_hand() -> None:
     assert _numpy.stats(full, np.array([0, 0], np.int64), 2, True, 1) == (0, 0)
     empty = np.empty(0, np.int64)
     assert _numpy.stats(empty, empty, 3, True, 1) == (0, 0)
+
+
+def test_kernels_record_every_function() -> None:
+    from blank_traffic.impl import _numpy
+    from blank_traffic.impl.backend import Kernels, _kernels
+
+    expected = Kernels(
+        "numpy",
+        _numpy.run,
+        _numpy.stats,
+        _numpy.ring_period,
+        _numpy.ring_transient,
+        _numpy.batch_run,
+        _numpy.batch_violation,
+    )
+    assert _kernels("numpy", _numpy) == expected
+    numba_kernels.cache_clear()
+    numpy_kernels.cache_clear()
+    assert numpy_kernels() == expected
+    assert numba_kernels().name == "numba"
+
+
+def test_batch_array_edges() -> None:
+    from blank_traffic.impl.batch import batch_array
+
+    top = batch_array(np.array([[INT64_MAX]], np.uint64))  # fits: read as int64
+    assert top.dtype == np.int64 and top.tolist() == [[INT64_MAX]]
+    with pytest.raises(ValueError) as numpy_error:
+        np.asarray([[0, -1], [0]])
+    first = str(numpy_error.value).splitlines()[0]
+    with pytest.raises(ModelError) as err:
+        batch_array([[0, -1], [0]])
+    assert str(err.value) == (
+        f"X must be a (B, L) integer array with rows of one length L >= 1 ({first})"
+    )
+    assert batch_array(np.zeros((0, 3), np.int64)).shape == (0, 3)
+
+
+def test_batch_run_defaults_and_limits(monkeypatch: pytest.MonkeyPatch) -> None:
+    x = spec.parse("0..1.", "1/2")
+    array, u = impl.to_batch([x], "1/2")
+    assert impl.from_batch(impl.batch_run(array, u.p, u.q, u.vq), u.q) == [spec.step(x, "1/2")]
+    empty = impl.batch_run(np.zeros((0, 3), np.int64), 1, 2, 2, 4)  # no rings: nothing to do
+    assert empty.shape == (0, 3)
+    with pytest.raises(ModelError) as err:  # L q: 2 * 2^62 leaves int64
+        impl.batch_run(np.array([[0, -1]]), 1, 2**62, 2**62)
+    assert str(err.value) == (
+        f"L * q (a gap in units 1/q, q = {2**62}) = {2**63} exceeds the int64 limit 2^63 - 1; "
+        "use a shorter L or velocities, a and v with smaller denominators"
+    )
+    with pytest.raises(ModelError) as err:
+        impl.to_batch(5, "1/2")
+    assert str(err.value) == message_of(lambda: spec.model.entries(5, "configs"))
+    from blank_traffic.spec import limits
+
+    monkeypatch.setattr(limits, "MAX_MEMORY", 3 * limits_entry_bytes() - 1)
+    with pytest.raises(ModelError) as err:
+        impl.from_batch(np.array([[0, -1, 0]]), 2)
+    assert str(err.value).startswith("from_batch: 3 entries would need about ")
+
+
+def limits_entry_bytes() -> int:
+    from blank_traffic.spec.model import ENTRY_BYTES
+
+    return ENTRY_BYTES
+
+
+def message_of(call) -> str:
+    with pytest.raises(ModelError) as err:
+        call()
+    return str(err.value)
+
+
+def test_batch_runs_long_batches_in_chunks() -> None:
+    """20000 entries: CHUNK_WORK // 20000 = 1000 steps a kernel call; 1001 steps need two
+    calls (the second of one step), with the same result as the spec."""
+    rows = [spec.parse("0..1.0.0..1..0.0..0.", "1/2")] * 1000
+    array, u = impl.to_batch(rows, "1/2")
+    out = impl.batch_run(array, u.p, u.q, u.vq, 1001)
+    assert impl.from_batch(out[:1], u.q) == [spec.orbit(rows[0], "1/2", 1, 1001)[-1]]
+    assert (out == out[0]).all()
+
+
+def test_holes_stay_minus_one() -> None:
+    for backend in BACKENDS:
+        array, u = impl.to_batch([spec.parse("0..1.0", "1/2")], "1/2")
+        out = impl.batch_run(array, u.p, u.q, u.vq, 3, backend=backend)
+        assert sorted(set(out.ravel().tolist()))[0] == -1
+        assert (out >= -1).all()
+
+
+def test_default_v_is_one() -> None:
+    x = (F(0), H, H, H, H)
+    assert impl.time_average_velocity(x, 1) == 1  # v = 1 (v = 2 would give 2)
+    assert impl.time_average_velocity(x, 1, 2) == 2
+
+
+def test_rotation_of_skips_matches_inside_an_entry() -> None:
+    from blank_traffic.impl import _numpy
+
+    # int64 little endian: [256] is bytes 00 01 00 .. 00; in [1, 0, 1] it appears from
+    # byte 15, inside an entry, and nowhere at an entry boundary
+    assert _numpy.rotation_of(np.array([256]), np.array([1, 0])) == -1
+    # [0] matches from byte 1 (inside entry 0) on, then at byte 15, and at entry 2
+    assert _numpy.rotation_of(np.array([0]), np.array([1, 1 << 48, 0])) == 2
+    assert _numpy.rotation_of(np.array([1, 2]), np.array([2, 1])) == 1
+    assert _numpy.rotation_of(np.array([1, 2]), np.array([1, 3])) == -1
+
+
+def test_check_run_of_an_empty_state() -> None:
+    empty = impl.Ring.from_arrays([], [], 2, 1, 1)
+    empty._check_run(INT64_MAX - 2)  # 0 + L + steps = 2^63 - 1 fits
+    with pytest.raises(ModelError):
+        empty._check_run(INT64_MAX - 1)
