@@ -792,3 +792,41 @@ def test_check_run_of_an_empty_state() -> None:
     empty._check_run(INT64_MAX - 2)  # 0 + L + steps = 2^63 - 1 fits
     with pytest.raises(ModelError):
         empty._check_run(INT64_MAX - 1)
+
+
+def test_int64_array_takes_the_largest_int64() -> None:
+    from blank_traffic.impl.state import int64_array
+
+    assert int64_array(np.array([INT64_MAX], np.uint64), "x").tolist() == [INT64_MAX]
+    assert int64_array([1, 2], "x").dtype == np.int64
+
+
+def test_unrecorded_runs_allocate_nothing_per_step(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Without record=True a run keeps no per-step arrays: 2^40 steps of an empty ring in
+    one kernel call are instant (per-step arrays would need 8 TB)."""
+    import sys
+
+    module = sys.modules["blank_traffic.impl.state"]
+    monkeypatch.setattr(module, "CHUNK_STEPS", 2**62)
+    monkeypatch.setattr(module, "CHUNK_WORK", 2**62)
+    empty = impl.Ring.from_arrays([], [], 3, 1, 1)
+    assert empty.run(2**40).time == 2**40
+
+
+def test_records_are_integers_and_chunks_whole(monkeypatch: pytest.MonkeyPatch) -> None:
+    import sys
+
+    x = spec.parse("0.0...", "1/2")
+    orbit = spec.orbit(x, "1/2", 1, 7)
+    monkeypatch.setattr(sys.modules["blank_traffic.impl.state"], "CHUNK_WORK", 5)
+    for backend in BACKENDS:  # 2 particles: 5 // 2 = 2 steps a kernel call
+        ring = impl.Ring.from_config(x, "1/2", backend=backend).run(7, record=True)
+        assert ring.jams_per_step.dtype == np.int64
+        assert ring.jams_per_step.tolist() == [len(spec.jams(s)) for s in orbit[1:]]
+        assert ring.to_config() == orbit[-1]
+        # to_config's estimate: 8 bytes a site and ENTRY_BYTES a particle, exactly
+        from blank_traffic.spec.model import ENTRY_BYTES
+
+        assert ring.to_config(max_memory=8 * 6 + 2 * ENTRY_BYTES) == orbit[-1]
+        with pytest.raises(ModelError):
+            ring.to_config(max_memory=8 * 6 + 2 * ENTRY_BYTES - 1)
