@@ -830,3 +830,71 @@ def test_records_are_integers_and_chunks_whole(monkeypatch: pytest.MonkeyPatch) 
         assert ring.to_config(max_memory=8 * 6 + 2 * ENTRY_BYTES) == orbit[-1]
         with pytest.raises(ModelError):
             ring.to_config(max_memory=8 * 6 + 2 * ENTRY_BYTES - 1)
+
+
+def test_magic_uses_62_bits_and_no_more() -> None:
+    # vq q = (2^31 - 1)^2 has 62 bits: k = 62 and m vq fits, so the multiply is used
+    q = 2**31 - 1
+    m, k = Units(1, q, q).magic()
+    assert k == 62 and m > 0
+    assert all((x * m) >> k == x // q for x in (0, 1, q - 1, q))
+    # vq q = (2^22 + 1) 2^40 has 63 bits: k would be 63 although m vq fits
+    assert Units(1, 2**40, 2**22 + 1).magic() == (0, 0)
+
+
+def test_states_built_directly_and_their_backend() -> None:
+    u = Units(1, 2, 2)
+    ring = impl.Ring(np.array([0], np.int64), np.array([0], np.int64), 3, u)
+    assert ring.backend == "auto"
+    assert ring.run(2).to_config() == spec.orbit((F(0), H, H), "1/2", 1, 2)[-1]
+    with pytest.raises(ModelError) as err:
+        impl.Ring.from_config((F(0), H), "1/2", backend="cuda")
+    assert str(err.value) == "backend must be one of auto, numba, numpy, got 'cuda'"
+    built = impl.Ring.from_arrays([0], [0], 3, "1/2", backend="numpy")
+    assert built.backend == "numpy"
+    assert impl.Line.from_config((F(0), H), "1/2", backend="numba").backend == "numba"
+
+
+def test_from_config_names_a_and_v_and_reads_the_line_as_a_line() -> None:
+    for kind in (impl.Ring, impl.Line):
+        with pytest.raises(ModelError) as err:
+            kind.from_config((F(0), H), 0)
+        assert str(err.value) == message_of(lambda: spec.positive(0, "a"))
+        with pytest.raises(ModelError) as err:
+            kind.from_config((F(0), H), "1/2", 0)
+        assert str(err.value) == message_of(lambda: spec.positive(0, "v"))
+    # strings take the spec's path: on the line the last particle may run past the window
+    line = impl.Line.from_config(("0", "1"), "1/2")
+    assert line.to_config() == (F(0), F(1))
+    assert line.run(2).to_config() == spec.orbit((F(0), F(1)), "1/2", 1, 2, "line")[-1]
+
+
+def test_search_cap_near_the_top_of_int64() -> None:
+    # reach = (2^62 - 2) + 2^62 = 2^63 - 2: one more step of [v] = 1 is all that fits
+    length = 2**62
+    ring = impl.Ring.from_arrays([length - 2], [0], length, 1, 1)
+    assert ring._search_cap(None) == 1 and type(ring._search_cap(None)) is int
+    assert ring._search_cap(5) == 1
+
+
+def test_huge_denominator_scales_exactly() -> None:
+    # q = 2^55 + 1: velocity 1 is stored as q exactly (a float would round it to 2^55)
+    a = F(1, 2**55 + 1)
+    ring = impl.Ring.from_config((F(1), H, H), a)
+    assert ring.velocities.tolist() == [2**55 + 1]
+    assert ring.to_config() == (F(1), H, H)
+    assert ring.run(1).to_config() == spec.step((F(1), H, H), a)
+
+
+def test_velocity_above_v_is_refused_as_such_near_2_53() -> None:
+    # v = 2^53 + 3/2: 2^53 + 2 is above v (a float comparison would round v up to it)
+    with pytest.raises(NotAdmissible) as err:
+        impl.Ring.from_arrays([0], [2**53 + 2], 4, 1, F(2**54 + 3, 2))
+    assert "outside [0, v]" in str(err.value)
+
+
+def test_api_default_v_is_one() -> None:
+    x = (F(0), H, H, H, H)
+    assert impl.run(x, 1, steps=3) == spec.orbit(x, 1, 1, 3)[-1]
+    assert impl.step((F(1), H, H, H, H), 1) == (H, F(1), H, H, H)
+    assert impl.state(x, 1).units.vq == 1
