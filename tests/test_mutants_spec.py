@@ -235,6 +235,11 @@ EXACT = [
         "site 1: cannot read token '01'; use '.', an integer, 'a', or a rational like '3/4'",
     ),
     (
+        "token 1/02",  # each side of the slash in canonical form, no leading zero
+        lambda: spec.parse("0 1/02", "1/2"),
+        "site 1: cannot read token '1/02'; use '.', an integer, 'a', or a rational like '3/4'",
+    ),
+    (
         "token -0",
         lambda: spec.parse_signed("0 -0", "1/2"),
         "site 1: cannot read token '-0'; use '.', an integer, 'a', or a rational like '3/4'",
