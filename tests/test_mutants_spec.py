@@ -290,3 +290,74 @@ def test_jams_read_the_ring_round() -> None:
     assert spec.jams(x, "ring") == ((2, 4),)
     assert spec.jams(x, "line") == ((0, 0), (2, 3))
     assert spec.jams(x) == ((0, 0), (2, 3))  # the default is the line
+
+
+# --- survivors of the 'other' category: boundaries and defaults, by hand ---------------
+
+
+def test_signed_order_and_collision_messages() -> None:
+    # (e:adm) for signed particles: sites increase strictly, and j - i > max(0, x_l, -x_r,
+    # x_l - x_r) for neighbours (i, x_l), (j, x_r)
+    with pytest.raises(NotAdmissible) as err:
+        spec.signed_step(((2, 0), (1, 0)), "1/2")
+    assert str(err.value) == "site 1: sites must increase strictly, but site 1 follows 2"
+    with pytest.raises(NotAdmissible) as err:
+        spec.signed_step(((1, 0), (1, 0)), "1/2")
+    assert str(err.value) == "site 1: sites must increase strictly, but site 1 follows 1"
+    assert err.value.site == 1
+    with pytest.raises(NotAdmissible) as err:
+        spec.signed_step(((0, 2), (1, 0)), "1/2", 2)
+    assert str(err.value) == (
+        "site 0: velocity 2 and the next particle at site 1 with velocity 0 violate (e:adm); "
+        "the pair would collide"
+    )
+    assert err.value.site == 0
+    # 2 - 0 > max(0, -1, 2, 1) = 2 fails; 2 - 0 > max(0, 1, 1, 2) = 2 fails
+    assert not spec.signed_admissible(((0, -1), (2, -2)), 2)
+    assert not spec.signed_admissible(((0, 1), (2, -1)), 2)
+    assert spec.signed_admissible(((0, 1), (3, -1)), 2)  # 3 > 2
+
+
+def test_defaults_of_travel_and_signed_step() -> None:
+    # a lone particle, a = 1: velocities 0, 1, then v: three steps cover 0 + 1 + 1 (v = 1)
+    x = (F(0), H, H, H, H)
+    assert spec.travel(x, 1, steps=3) == (2,)
+    assert spec.travel(x, 1, 2, 3) == (3,)  # 0 + 1 + 2 with v = 2
+    assert spec.travel((F(1), H, H, H, H), 1) == (1,)  # one step by default
+    # on the line the window grows: the leader at site 1 drives on at velocity 1
+    assert spec.travel((F(0), F(1)), "1/2", 1, 3, "line") == (1, 3)
+    # signed: v = 1 caps the leader's 1 + 1/2
+    p = ((0, F(1)), (5, F(0)))
+    assert spec.signed_step(p, "1/2") == ((1, F(1)), (5, F(1, 2)))
+    assert spec.signed_step(p, "1/2", 2) == ((1, F(3, 2)), (5, F(1, 2)))
+
+
+def test_fundamental_diagram_uses_v_in_gamma1() -> None:
+    # v = 2, a = 1/2: gamma_1 = 1/(1 + 2 2) = 1/5 < 1/4 <= gamma_2 = 1/3: both branches,
+    # lower min{2, (4 - 1)/2} = 3/2 and upper v = 2 (gamma_1 with v = 1 would be 1/3 > 1/4)
+    assert spec.fundamental_diagram("1/4", "1/2", 2) == {F(3, 2), 2}
+
+
+def test_w_of_negative_velocities_is_zero() -> None:
+    # (e:weight): w(z) = 0 for z < 0
+    assert spec.w(-1, "1/2") == 0
+    assert spec.w("-1/3", "1/3") == 0
+    assert spec.w(0, "1/3") == 3
+
+
+def test_sigma_and_basin_check_their_own_boundary() -> None:
+    # 0 . 1: on the ring the particle at site 2 runs into site 0; on the line it may go
+    x = (F(0), H, F(1))
+    with pytest.raises(NotAdmissible):
+        spec.sigma(x)
+    assert spec.sigma(x, "line") == (F(0), H, H, F(1))
+    # on the line a trailing hole changes nothing (sites outside the window are holes), and
+    # 0 . 1 . is admissible on the ring too: both must give the same basin
+    assert spec.basin_by_theorem(x, 0, 0, "1/2") == spec.basin_by_theorem(x + (H,), 0, 0, "1/2")
+
+
+def test_signed_tokens() -> None:
+    # "-1" is one token; the next character starts the next token
+    assert spec.parse_signed("-1a", "1/2") == ((0, F(-1)), (1, F(1, 2)))
+    assert spec.parse_signed("-10", "1/2") == ((0, F(-1)), (1, F(0)))
+    assert spec.parse_signed("0.-1", "1/2") == ((0, F(0)), (2, F(-1)))
