@@ -164,12 +164,13 @@ def test_cycle_by_hand() -> None:
 @pytest.mark.parametrize("backend", BACKENDS)
 def test_search_cap_and_its_message(backend: str) -> None:
     ring = impl.Ring.from_arrays([0], [0], 1000, "1/7", 1, backend=backend)
-    assert ring.default_steps() == 10**11 // (1 + 64)
+    cost = 10**5 if ring.kernels.name == "numpy" else 64  # a numpy step's Python overhead
+    assert ring.default_steps() == 10**11 // (1 + cost)
     with pytest.raises(ModelError) as err:
         ring.time_average_velocity(max_steps=5)
     assert str(err.value) == (
         "max_steps: the orbit did not repeat within 5 steps (default impl MAX_WORK // "
-        f"(N + 64) = {10**11 // 65}); pass a larger max_steps"
+        f"(N + {cost}) = {10**11 // (1 + cost)}); pass a larger max_steps"
     )
     # a = 1/7: velocity 1 after 7 steps, then the same state one site on after one step
     assert ring.time_average_velocity(max_steps=8) == 1
@@ -810,7 +811,7 @@ def test_unrecorded_runs_allocate_nothing_per_step(monkeypatch: pytest.MonkeyPat
     monkeypatch.setattr(module, "CHUNK_STEPS", 2**62)
     monkeypatch.setattr(module, "CHUNK_WORK", 2**62)
     empty = impl.Ring.from_arrays([], [], 3, 1, 1)
-    assert empty.run(2**40).time == 2**40
+    assert empty.run(2**40, max_work=2**40 * 64).time == 2**40  # 64 a step: STEP_COST
 
 
 def test_records_are_integers_and_chunks_whole(monkeypatch: pytest.MonkeyPatch) -> None:
