@@ -51,6 +51,12 @@ TESTS = {
         "tests/test_bad_input.py",
         "tests/test_impl_errors.py",
         "tests/test_mutants_spec.py",
+        # the tests that reach spec/constructions.py (the start families), the corrected
+        # Theorem 2.1 (basin_corrected) and the limits' messages: without them those 537
+        # mutants were "no tests" in the full spec run at b09077e (not yet rerun with them)
+        "tests/test_experiments_constructions.py",
+        "tests/test_errata.py",
+        "tests/test_limits.py",
     ],
     # test_impl.py's Hypothesis properties take about 4 s a mutant (1856 mutants: two hours
     # on one core); test_mutants_impl.py holds impl against the spec on a fixed table of
