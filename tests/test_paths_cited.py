@@ -38,6 +38,8 @@ def tracked_files() -> list[Path]:
 
 
 FILES = tracked_files()
+#: Generated files (build/, gitignored) exist only after a command ran: citing one fails.
+FILE_SET = set(FILES)
 NAMES = {p.name for p in FILES}
 
 
@@ -82,7 +84,7 @@ def test_every_cited_path_resolves(path: Path) -> None:
             for where, text in sources()
             if where == path
             for cited in citations(text)
-            if not (ROOT / cited).exists()
+            if ROOT / cited not in FILE_SET
         }
     )
     assert not bad, f"{path.relative_to(ROOT)} cites {bad}: write them from the repository root"
