@@ -91,7 +91,7 @@ def bench_fd() -> list[str]:
     )
     fd.point(jobs[0])  # compile or load the kernels
     inside = [0.0]
-    real_cycle, real_run = impl.Ring.cycle, impl.Ring.run
+    real_cycle, real_run = impl.Ring.to_regime, impl.Ring.run
 
     def timed(method: Any) -> Any:
         def wrapper(self: Any, *args: Any, **kwargs: Any) -> Any:
@@ -103,14 +103,14 @@ def bench_fd() -> list[str]:
 
         return wrapper
 
-    impl.Ring.cycle, impl.Ring.run = timed(real_cycle), timed(real_run)
+    impl.Ring.to_regime, impl.Ring.run = timed(real_cycle), timed(real_run)
     try:
         began = time.perf_counter()
         for job in jobs:
             fd.point(job)
         took = time.perf_counter() - began
     finally:
-        impl.Ring.cycle, impl.Ring.run = real_cycle, real_run
+        impl.Ring.to_regime, impl.Ring.run = real_cycle, real_run
     return [
         f"(E1)  fd, L = 10^4, 50 densities x 4 starts: {len(jobs)} exact points "
         f"({len(skipped)} undefined: free/perturbed above gamma_2) in {took:.1f} s, "
@@ -131,11 +131,35 @@ def bench_cycle() -> list[str]:
     ring.copy().run(1)  # load the step kernel
     step = best(lambda: ring.copy().run(runs)) / runs
     bound = runs * step
+    regime = best(lambda: ring.copy().to_regime())
+    u = ring.units
+    m, k = u.magic()
+
+    def from_start() -> None:  # the transient searched from x itself, then run to T^t x
+        copy = ring.copy()
+        ring.time_average_velocity()
+        copy.kernels.ring_transient(
+            copy.positions,
+            copy.velocities,
+            length,
+            u.p,
+            u.q,
+            u.vq,
+            m,
+            k,
+            cycle.period,
+            runs,
+        )
+        ring.copy().run(cycle.transient)
+
+    baseline = best(from_start)
     lines = [
         f"(E2)  exact V, L = 10^5, N = {n}, a = 1/3: {speed} in {new:.2f} s; transient "
         f"{cycle.transient}, period {cycle.period} up to rotation (shift {cycle.shift})",
         f"      bound (transient + period) x step = {runs} x {step * 1e6:.1f} us = "
         f"{bound:.2f} s; cycle detection / bound = {new / bound:.1f}",
+        f"      to_regime (V, transient, the ring at T^t x) {regime:.2f} s; searching the "
+        f"transient from x and running to it {baseline:.2f} s: ratio {baseline / regime:.1f}x",
     ]
     if impl.kernels().name == "numba":
         old_period = _exact_brent()

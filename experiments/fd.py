@@ -78,9 +78,8 @@ def point(job: Job) -> dict[str, Any]:
     rho = Fraction(count, length)
     x = start(family, rho, length, a, v, 0 if seed is None else seed)
     ring = impl.Ring.from_config(x, a, v)
-    cycle = ring.cycle()
+    cycle = ring.to_regime()
     speed = cycle.velocity
-    on_cycle = ring.copy().run(cycle.transient)
     return {
         "family": family,
         "seed": seed,
@@ -95,7 +94,7 @@ def point(job: Job) -> dict[str, Any]:
         "transient": cycle.transient,
         "period": cycle.period,
         "shift": cycle.shift,
-        "exact_period": exact_period(on_cycle, cycle.period, cycle.shift),
+        "exact_period": exact_period(ring, cycle.period, cycle.shift),
     }
 
 

@@ -155,8 +155,7 @@ class Sweep:
         before = render(self.config(), self.a, " ") if self.length <= REPLAY_LENGTH else None
 
         ring = impl.Ring.from_arrays(self.sites, self.vel, self.length, self.a, self.v, self.q)
-        cycle = ring.cycle()
-        ring.run(cycle.transient)
+        cycle = ring.to_regime()
         sites = ring.positions % self.length
         order = sites.argsort(kind="stable")
         self.sites = sites[order]

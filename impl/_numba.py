@@ -134,9 +134,9 @@ def rotation_of(pattern, fail, text):
 
 
 @njit(cache=True)
-def ring_period(pos, vel, length, p, q, vq, m, k, max_steps):
-    """Brent's cycle detection on configurations up to rotation; see
-    ``_numpy.ring_period``."""
+def ring_period(pos, vel, length, p, q, vq, m, k, max_steps, low_pos, low_vel):
+    """Brent's cycle detection on configurations up to rotation, and a step at or before
+    the transient (its state in ``low_pos``, ``low_vel``); see ``_numpy.ring_period``."""
     none = np.empty(0, np.int64)
     n = pos.shape[0]
     tp = pos.copy()
@@ -153,14 +153,21 @@ def ring_period(pos, vel, length, p, q, vq, m, k, max_steps):
     power = 1
     lam = 1
     done = 1
+    tortoise = 0
+    before = 0
     while True:
         if hf == tf:
             r = rotation_of(tcodes, fail, hcodes)
             if r >= 0:
                 break
         if done >= max_steps:
-            return -1, 0, 0
+            return -1, 0, 0, 0
         if power == lam:
+            if tortoise:
+                low_pos[:] = tp
+                low_vel[:] = tv
+            before = tortoise
+            tortoise = done
             tp[:] = hp
             tv[:] = hv
             tcodes[:] = hcodes
@@ -176,16 +183,18 @@ def ring_period(pos, vel, length, p, q, vq, m, k, max_steps):
     for i in range(n):
         total += hp[i] - tp[i]
     shift = (hp[r] - tp[0]) % length
-    return lam, total, shift
+    low = before if 2 * lam <= power else 0
+    return lam, total, shift, low
 
 
 @njit(cache=True)
 def ring_transient(pos, vel, length, p, q, vq, m, k, period, max_steps):
-    """The least t with T^(t + period) x a rotation of T^t x; see ``_numpy.ring_transient``."""
+    """The least t with T^(t + period) x a rotation of T^t x, ``pos``, ``vel`` left at
+    T^t x; see ``_numpy.ring_transient``."""
     none = np.empty(0, np.int64)
     n = pos.shape[0]
-    tp = pos.copy()
-    tv = vel.copy()
+    tp = pos
+    tv = vel
     hp = pos.copy()
     hv = vel.copy()
     run(hp, hv, length, True, p, q, vq, m, k, period, none, none)

@@ -117,13 +117,21 @@ def ring_period(
     m: int,
     k: int,
     max_steps: int,
-) -> tuple[int, int, int]:
+    low_pos: IntArray,
+    low_vel: IntArray,
+) -> tuple[int, int, int, int]:
     """Brent's cycle detection on the orbit of a ring, configurations compared up to
-    rotation of the ring: (p, D, s), the least p with T^(t+p) x = (T^t x shifted s sites)
-    on the eventually periodic part, D the total distance the particles cover over those
-    p steps and s in 0..L-1 the shift; (-1, 0, 0) when no repetition shows within
+    rotation of the ring: (p, D, s, b), the least p with T^(t+p) x = (T^t x shifted s
+    sites) on the eventually periodic part, D the total distance the particles cover over
+    those p steps and s in 0..L-1 the shift; (-1, 0, 0, 0) when no repetition shows within
     ``max_steps`` steps.  A rotation is first screened by a rotation-invariant fingerprint
-    and then checked exactly.  Keeps two states.
+    and then checked exactly.  Keeps two states, and a third for the transient's search:
+
+    b is a step known to lie at or before the transient, T^b x written into ``low_pos``,
+    ``low_vel`` when b > 0.  The tortoise sits at steps 2^j - 1 and, from there, the hare
+    tries the shifts 1..2^j.  The match came in the last window; if p also fits in the
+    window before (p <= 2^(j-1)), that window's tortoise was not yet periodic, so the
+    transient is later than it: b is that tortoise's step; else b = 0.
 
     T commutes with rotations, so each later stretch of p steps covers D again and the
     limit velocity (Lemma 2.2: the same for every particle) is D / (N p), exactly.
@@ -137,14 +145,18 @@ def ring_period(
     hcodes = ring_codes(hp, hv, length, vq)
     hf = fingerprint(hcodes)
     power = lam = done = 1
+    tortoise = before = 0
     while True:
         if hf == tf:
             r = rotation_of(tcodes, hcodes)
             if r >= 0:
                 break
         if done >= max_steps:
-            return -1, 0, 0
+            return -1, 0, 0, 0
         if power == lam:
+            if tortoise:
+                low_pos[:], low_vel[:] = tp, tv
+            before, tortoise = tortoise, done
             tp[:], tv[:] = hp, hv
             tcodes, tf = hcodes, hf
             power *= 2
@@ -154,7 +166,8 @@ def ring_period(
         hf = fingerprint(hcodes)
         lam += 1
         done += 1
-    return lam, int((hp - tp).sum()), int((hp[r] - tp[0]) % length)
+    low = before if 2 * lam <= power else 0
+    return lam, int((hp - tp).sum()), int((hp[r] - tp[0]) % length), low
 
 
 def ring_transient(
@@ -170,9 +183,10 @@ def ring_transient(
     max_steps: int,
 ) -> int:
     """The least t with T^(t + period) x equal to T^t x up to rotation of the ring (the
-    transient of the orbit, ``period`` from ``ring_period``), or -1 beyond ``max_steps``."""
+    transient of the orbit, ``period`` from ``ring_period``), or -1 beyond ``max_steps``.
+    ``pos``, ``vel`` are left at T^t x, the first state of the periodic regime."""
     none = np.empty(0, np.int64)
-    tp, tv = pos.copy(), vel.copy()
+    tp, tv = pos, vel
     hp, hv = pos.copy(), vel.copy()
     run(hp, hv, length, True, p, q, vq, m, k, period, none, none)
     t = 0

@@ -325,7 +325,7 @@ class Ring(Chain):
         needs to reach v, alone exceeds that default cap, the default search stops after
         ``QUICK_WORK`` (well under a second) and the refusal says why.
         """
-        period, total, _ = self._period(max_steps)
+        period, total, _, _ = self._period(max_steps)
         return Fraction(total, self.n_particles * period)
 
     def _step_cost(self) -> int:
@@ -356,8 +356,10 @@ class Ring(Chain):
             return min(default, limit)
         return min(check_whole(max_steps, "max_steps", least=1), limit)
 
-    def _period(self, max_steps: int | None) -> tuple[int, int, int]:
-        """(p, D, s) of the cycle detection (see ``time_average_velocity``), checked."""
+    def _period(self, max_steps: int | None) -> tuple[int, int, int, Ring]:
+        """(p, D, s) of the cycle detection (see ``time_average_velocity``), checked, and
+        T^b x as a ring at time b, for a step b at or before the transient (the kernel's
+        ``ring_period`` says why)."""
         if max_steps is not None:
             check_whole(max_steps, "max_steps", least=1)
         if not self.n_particles:
@@ -366,9 +368,23 @@ class Ring(Chain):
         cap = self._search_cap(max_steps)
         default = self.default_steps()
         m, k = u.magic()
-        period, total, shift = self.kernels.ring_period(
-            self.positions, self.velocities, self.length, u.p, u.q, u.vq, m, k, cap
+        low_pos, low_vel = np.empty_like(self.positions), np.empty_like(self.velocities)
+        period, total, shift, at = self.kernels.ring_period(
+            self.positions,
+            self.velocities,
+            self.length,
+            u.p,
+            u.q,
+            u.vq,
+            m,
+            k,
+            cap,
+            low_pos,
+            low_vel,
         )
+        low = self.copy()
+        if at:
+            low.positions, low.velocities, low.time = low_pos, low_vel, self.time + int(at)
         if period < 0:
             rest = self.rest_steps()
             slow = (
@@ -388,24 +404,40 @@ class Ring(Chain):
                 f"over a period the particles covered {total}, not N s = "
                 f"{self.n_particles} * {shift} modulo L"
             )
-        return int(period), int(total), int(shift)
+        return int(period), int(total), int(shift), low
 
     def cycle(self, max_steps: int | None = None) -> Cycle:
         """The periodic regime of the orbit up to rotation: ``Cycle(transient, period,
         shift, distance)``, the least t and p with T^(t + p) x = T^t x shifted by s sites,
         and the distance D all particles cover in p steps there; the time average
-        velocity is D / (N p) (``Cycle.velocity``).  Runs about twice the steps of
+        velocity is D / (N p) (``Cycle.velocity``).  Runs at most about twice the steps of
         ``time_average_velocity``; the state is left as it was."""
-        period, total, shift = self._period(max_steps)
+        return self._regime(max_steps)[0]
+
+    def to_regime(self, max_steps: int | None = None) -> Cycle:
+        """Run the ring to T^t x, the first state of its periodic regime, and return its
+        ``Cycle``: the same as ``cycle()`` then ``run(cycle.transient)``, without running
+        the transient again."""
+        cycle, first = self._regime(max_steps)
+        self.positions, self.velocities, self.time = first.positions, first.velocities, first.time
+        return cycle
+
+    def _regime(self, max_steps: int | None) -> tuple[Cycle, Ring]:
+        """The ``Cycle`` and its first state T^t x, as a ring at time t.  The transient's
+        search (two copies stepped together, ``period`` apart) starts from the step b
+        that the period's search knows to lie at or before t."""
+        period, total, shift, low = self._period(max_steps)
         u = self.units
         m, k = u.magic()
         cap = max(1, self._search_cap(max_steps) - period)
-        transient = self.kernels.ring_transient(
-            self.positions, self.velocities, self.length, u.p, u.q, u.vq, m, k, period, cap
+        t = self.kernels.ring_transient(
+            low.positions, low.velocities, self.length, u.p, u.q, u.vq, m, k, period, cap
         )
-        if transient < 0:  # cannot happen: the period was found within the cap
+        if t < 0:  # cannot happen: the period was found within the cap
             raise ClaimViolation("the transient was not found within the period's search")
-        return Cycle(int(transient), period, shift, total, self.n_particles)
+        low.time += int(t)
+        transient = low.time - self.time
+        return Cycle(transient, period, shift, total, self.n_particles), low
 
 
 class Cycle(NamedTuple):

@@ -145,6 +145,66 @@ def test_time_average_velocity_and_cycle_equal_spec(backend: str) -> None:
         assert not any(is_rotation(orbit[t], orbit[t + k]) for k in range(1, p))
         assert not any(is_rotation(orbit[k], orbit[k + p]) for k in range(t))
         assert sum(spec.travel(orbit[t], a, v, p)) == d
+        first = ring.copy()
+        assert first.to_regime() == cycle  # the same cycle, the ring left at T^t x
+        after = ring.copy().run(t)
+        assert first.time == t and first.to_config() == orbit[t]
+        assert first.positions.tolist() == after.positions.tolist()
+        assert first.velocities.tolist() == after.velocities.tolist()
+        assert first.travel.tolist() == after.travel.tolist()
+
+
+def ring_config(pos: np.ndarray, vel: np.ndarray, ring: impl.Ring) -> spec.Config:
+    """The configuration of kernel arrays (positions unwrapped) as the spec writes it."""
+    order = np.argsort(pos % ring.length)
+    return impl.Ring.from_arrays(
+        (pos % ring.length)[order],
+        vel[order],
+        ring.length,
+        ring.units.a,
+        ring.units.v,
+        ring.units.q,
+    ).to_config()
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_period_search_bounds_the_transient(backend: str) -> None:
+    """ring_period's step b lies at or before the transient t and its state is T^b x;
+    ring_transient from there finds t - b and leaves the arrays at T^t x."""
+    seen = set()
+    for x, a, v, _ in RINGS:
+        ring = impl.Ring.from_config(x, a, v, backend=backend)
+        if not ring.n_particles:
+            continue
+        u, k = ring.units, ring.kernels
+        m, shift = u.magic()
+        low_pos, low_vel = np.full_like(ring.positions, -7), np.full_like(ring.positions, -7)
+        period, _, _, b = k.ring_period(
+            ring.positions,
+            ring.velocities,
+            len(x),
+            u.p,
+            u.q,
+            u.vq,
+            m,
+            shift,
+            10**6,
+            low_pos,
+            low_vel,
+        )
+        t = ring.cycle().transient
+        assert 0 <= b <= t
+        seen.add((b > 0, bool((low_pos != -7).any())))
+        if b:
+            assert ring_config(low_pos, low_vel, ring) == spec.orbit(x, a, v, b)[b]
+            found = k.ring_transient(
+                low_pos, low_vel, len(x), u.p, u.q, u.vq, m, shift, period, 10**6
+            )
+            assert b + found == t
+            assert ring_config(low_pos, low_vel, ring) == spec.orbit(x, a, v, t)[t]
+    # b > 0; b = 0 with the array untouched; b = 0 although a checkpoint was written
+    # there (the period too long for the window before the last)
+    assert seen == {(True, True), (False, False), (False, True)}
 
 
 def test_cycle_by_hand() -> None:
