@@ -152,7 +152,7 @@ def random(rho: RationalLike, length: int, seed: int) -> Config:
     return tuple(out)
 
 
-def velocity_grid(a: RationalLike, v: RationalLike) -> int:
+def velocity_grid(a: RationalLike) -> int:
     """q, the denominator of a: the velocities of the random family are k/q within [0, v]."""
     return positive(a, "a").denominator
 
@@ -174,7 +174,7 @@ def random_velocities(
     ``random.Random(seed)``, in increasing site order.
     """
     acc, vmax = positive(a, "a"), positive(v, "v")
-    q = velocity_grid(acc, vmax)
+    q = velocity_grid(acc)
     size = check_length(length)
     count = rounded_count(rho, size)
     rng = _random.Random(seed)
@@ -199,16 +199,17 @@ def running_densities(x: Config, start: int) -> Iterator[tuple[int, Fraction]]:
 
 def first_local_maximum(x: Config, start: int, threshold: Fraction) -> int | None:
     """The first particle site k > start where S_{., start} has a weak local maximum
-    with S_{k, start} > threshold, or None (see ``instability_sites``)."""
-    before: Fraction | None = None
+    with S_{k, start} > threshold, or None (see ``instability_sites``).
+
+    That is the first k with S_k > threshold and S_k >= the next term (or no next term):
+    the term before needs no check, for were it above S_k, the top of the ascent before
+    it would be an earlier weak local maximum, higher still."""
     here: tuple[int, Fraction] | None = None
     for k, s in running_densities(x, start):
-        if here is not None and s <= here[1] and (before is None or here[1] >= before):
-            if here[1] > threshold:
-                return here[0]
-        before = None if here is None else here[1]
+        if here is not None and here[1] > threshold and s <= here[1]:
+            return here[0]
         here = (k, s)
-    if here is not None and (before is None or here[1] >= before) and here[1] > threshold:
+    if here is not None and here[1] > threshold:
         return here[0]
     return None
 
@@ -253,7 +254,7 @@ def perturbation(x: Config, a: RationalLike, v: RationalLike = 1) -> Config:
     y has the density of x exactly and is admissible ((e:adm-pos): a velocity 0 never
     reaches the next particle)."""
     sites = {0, *instability_sites(x, a, v)}
-    return tuple(Fraction(0) if i in sites and e >= 0 else e for i, e in enumerate(x))
+    return tuple(Fraction(0) if i in sites and e != HOLE else e for i, e in enumerate(x))
 
 
 def perturbed(rho: RationalLike, length: int, a: RationalLike, v: RationalLike = 1) -> Config:

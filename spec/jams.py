@@ -287,15 +287,13 @@ def basin_corrected(x: Config, n: int, m: int, acc: Fraction) -> int:
     Every site of the jam n..m holds a particle, so N_p(x[k, m]) is a count of sites."""
     wa, lead = w(0, acc), w(x[m], acc)
     sites = [i for i in particle_sites(x) if i <= n]
-    for j in range(len(sites) - 1, -1, -1):
+    for j in range(len(sites) - 1, 0, -1):
         count = (m - n) + (len(sites) - j)  # N_p(x[k, m]), k = sites[j]
         weight_k = wa * (count - 1) + lead
-        if j == 0:
-            return sites[j]
         q = sites[j - 1]
         if (m - q + 1) - (count + 1) + w(x[q], acc) > weight_k:
             return sites[j]
-    raise AssertionError("unreachable: the jam's own site n is a particle")
+    return sites[0]  # no particle before it: the jam's own site n is one
 
 
 def basin_by_theorem(

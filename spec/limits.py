@@ -54,11 +54,11 @@ def size_text(n_bytes: int) -> str:
     if n_bytes.bit_length() > 1000:
         return f"{count_text(n_bytes)} B"
     value = float(n_bytes)
-    for unit in ("B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"):
-        if value < 1024 or unit == "EiB":
+    for unit in ("B", "KiB", "MiB", "GiB", "TiB", "PiB"):
+        if value < 1024:
             return f"{value:.3g} {unit}"
         value /= 1024
-    raise AssertionError("unreachable")
+    return f"{value:.3g} EiB"
 
 
 def check_memory(need: int, what: str, max_memory: object = None) -> None:

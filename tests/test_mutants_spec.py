@@ -10,7 +10,8 @@ from __future__ import annotations
 from fractions import Fraction as F
 
 import pytest
-from blank_traffic.spec import HOLE, ModelError, NotAdmissible, parse
+from blank_traffic.spec import HOLE, ModelError, NotAdmissible, limits, parse
+from blank_traffic.spec import constructions as c
 from blank_traffic.spec.params import whole
 
 from blank_traffic import spec
@@ -361,3 +362,162 @@ def test_signed_tokens() -> None:
     assert spec.parse_signed("-1a", "1/2") == ((0, F(-1)), (1, F(1, 2)))
     assert spec.parse_signed("-10", "1/2") == ((0, F(-1)), (1, F(0)))
     assert spec.parse_signed("0.-1", "1/2") == ((0, F(0)), (2, F(-1)))
+
+
+# --- spec/limits.py and spec/constructions.py (the start families) -----------------------
+
+
+def test_size_text_units() -> None:
+    # binary units, three significant digits; from 1000 bits on the exact power of ten
+    table = {
+        0: "0 B",
+        1023: "1.02e+03 B",
+        1024: "1 KiB",
+        1536: "1.5 KiB",
+        2**20: "1 MiB",
+        5 * 2**30: "5 GiB",
+        2**40: "1 TiB",
+        2**50: "1 PiB",
+        2**60: "1 EiB",
+        2**70: "1.02e+03 EiB",  # EiB is the last unit
+        2**999: "4.65e+282 EiB",  # 1000 bits: still a float
+        2**1000: "10^301 B",  # 1001 bits
+    }
+    assert {n: limits.size_text(n) for n in table} == table
+
+
+CONSTRUCTION_MESSAGES = [
+    (lambda: c.check_length(2.0), "length must be a whole number >= 1, got 2.0"),
+    (lambda: c.check_length(True), "length must be a whole number >= 1, got True"),
+    (lambda: c.check_length(0), "length must be a whole number >= 1, got 0"),
+    (
+        lambda: c.free("x", 4),
+        "rho: cannot read 'x' as a number; write e.g. '1/3', '2' or '0.25' (ASCII digits)",
+    ),
+    (lambda: c.free("3/2", 4), "rho must lie in (0, 1], got 3/2; a ring needs a particle"),
+    (
+        lambda: c.random("1/100", 10, 0),
+        "rho = 1/100 on L = 10 sites rounds to no particle; use a longer ring (L >= 51) or a "
+        "larger rho",
+    ),
+    (
+        lambda: c.random("1/3", 1, 0),  # 1/3 + 1/2 rounds down to 0; L >= 2
+        "rho = 1/3 on L = 1 sites rounds to no particle; use a longer ring (L >= 2) or a "
+        "larger rho",
+    ),
+    (lambda: c.free("1/2", 4, 0), "v must be positive, got 0; pass e.g. v=1 or v='1/2'"),
+    (
+        lambda: c.free("1/2", 4, "3/2"),
+        "v = 3/2: the free start needs a whole v (a free particle moves [v] < v sites per "
+        "step); use v = 1, 2, ...",
+    ),
+    (
+        lambda: c.free("2/3", 3),
+        "rho = 2/3: the free start is defined only up to gamma_2 = 1/(1 + v) = 1/2 (each "
+        "particle needs v = 1 holes ahead); use a smaller rho or the random start",
+    ),
+    (lambda: c.velocity_grid(0), "a must be positive, got 0; pass e.g. a=1 or a='1/2'"),
+    (
+        lambda: c.random_velocities("1/2", 4, 0, 0),
+        "a must be positive, got 0; pass e.g. a=1 or a='1/2'",
+    ),
+    (
+        lambda: c.random_velocities("1/2", 4, 0, "1/2", 0),
+        "v must be positive, got 0; pass e.g. v=1 or v='1/2'",
+    ),
+    (
+        lambda: c.start("jammed", "1/2", 4, "1/2", 0),
+        "v must be positive, got 0; pass e.g. v=1 or v='1/2'",
+    ),
+    (
+        lambda: c.start("x", "1/2", 4, "1/2"),
+        "start must be one of free, jammed, random, random-velocities, perturbed, got 'x'",
+    ),
+    (
+        lambda: c.instability_sites((F(0), "y"), "1/2"),
+        "site 1: cannot read 'y' as a number; write e.g. '1/3', '2' or '0.25' (ASCII digits)",
+    ),
+    (lambda: spec.n_holes((0,), "a", 1), "n must be a whole number, got 'a'"),
+    (lambda: spec.n_holes((0,), 1, "b"), "m must be a whole number, got 'b'"),
+]
+
+
+@pytest.mark.parametrize(("call", "expected"), CONSTRUCTION_MESSAGES)
+def test_construction_messages(call, expected: str) -> None:
+    with pytest.raises(ModelError) as err:
+        call()
+    assert str(err.value) == expected
+
+
+def test_small_rings_and_counts() -> None:
+    assert c.check_length(1) == 1
+    assert c.random("1/10", 10, 0).count(H) == 9  # round(1/10 * 10) = 1 particle suffices
+    assert c.jammed(1, 1) == (0,)
+    assert spec.n_holes(X, 3, 2) == 0  # an empty segment has no holes
+    # S_{k,0} over the particle sites k > 0 of 0 0 . 0: k = 1 (1/1), k = 3 (2/3)
+    assert list(c.running_densities((F(0), F(0), H, F(0)), 0)) == [(1, 1), (3, F(2, 3))]
+
+
+def test_perturbation_by_hand() -> None:
+    # free(1/2, 8): velocity 1 at 0, 2, 4, 6; S_{k,l} = 1/2 > gamma_1 = 1/3 at every even
+    # site, each a weak maximum: n = 2, 4, 6; kept greedily with gaps >= 2, 4: 2, 4
+    free = c.free("1/2", 8)
+    assert c.instability_sites(free, "1/2") == [2, 4]
+    assert c.perturbation(free, "1/2") == (0, H, 0, H, 0, H, 1, H)
+    # one particle ahead of site 0 at S = 1/4: above gamma_1 = 1/5 for v = 2 (a = 1/2),
+    # not above 1/3 for the default v = 1
+    x = (F(1), H, H, H, F(1), H, H, H, H, H)
+    assert c.instability_sites(x, "1/2") == []
+    assert c.instability_sites(x, "1/2", 2) == [4]
+    assert c.perturbation(x, "1/2") == (0, H, H, H, 1, H, H, H, H, H)
+    assert c.perturbation(x, "1/2", 2) == (0, H, H, H, 0, H, H, H, H, H)
+    assert c.perturbation((F(1, 2), H, H), "1/2") == (0, H, H)  # site 0 always at rest
+    # v = 2: free places velocity 2 at 0 and 3; S_{3,0} = 1/3 > gamma_1(1/2, 2) = 1/5
+    assert c.perturbed("1/6", 12, "1/2", 2) == (0, H, H, 0, *[H] * 8)
+
+
+def test_start_passes_every_parameter() -> None:
+    assert c.start("free", "1/6", 12, "1/2", 2) == (2, H, H, 2, *[H] * 8)
+    assert c.start("jammed", "1/2", 4, "1/2") == (0, 0, H, H)
+    assert c.start("perturbed", "1/6", 12, "1/2", 2) == c.perturbed("1/6", 12, "1/2", 2)
+    assert c.start("perturbed", "1/2", 8, "1/2") == (0, H, 0, H, 0, H, 1, H)
+    assert c.start("random", "1/2", 8, "1/2") == c.random("1/2", 8, 0) != c.random("1/2", 8, 1)
+    drawn = c.start("random-velocities", "1/2", 8, "1/2", 2, seed=3)
+    assert drawn == c.random_velocities("1/2", 8, 3, "1/2", 2)
+    assert drawn != c.random_velocities("1/2", 8, 3, "1/2")  # v = 2 allows velocity 2
+
+
+def brute_first_local_maximum(x: spec.Config, start: int, threshold: F) -> int | None:
+    """The definition, term by term: every S_{k,start} with both neighbours compared."""
+    terms = [
+        (k, F(sum(e >= 0 for e in x[start + 1 : k + 1]), k - start))
+        for k in range(start + 1, len(x))
+        if x[k] >= 0
+    ]
+    for j, (k, s) in enumerate(terms):
+        left = j == 0 or s >= terms[j - 1][1]
+        right = j == len(terms) - 1 or s >= terms[j + 1][1]
+        if left and right and s > threshold:
+            return k
+    return None
+
+
+def test_first_local_maximum_is_the_definition() -> None:
+    import random
+
+    rng = random.Random(11)
+    for _ in range(400):
+        size = rng.randint(1, 14)
+        x = tuple(F(0) if rng.random() < rng.random() else H for _ in range(size))
+        start = rng.randrange(size)
+        threshold = F(rng.randint(0, 6), 6)
+        assert c.first_local_maximum(x, start, threshold) == brute_first_local_maximum(
+            x, start, threshold
+        ), (x, start, threshold)
+    # S from 0 over 0 . 0 0 . . 0 0: 1/2, 2/3, 1/2, 4/7: the maximum 2/3 at site 3, then
+    # the last term 4/7 >= 1/2 before it
+    x = (F(0), H, F(0), F(0), H, H, F(0), F(0))
+    assert c.first_local_maximum(x, 0, F(1, 3)) == 3
+    assert c.first_local_maximum(x, 0, F(2, 3)) is None
+    assert c.first_local_maximum(x, 3, F(1, 3)) == 7  # 1/3, 1/2 (last, rising)
+    assert c.first_local_maximum(x, 0, F(3, 5)) == 3
