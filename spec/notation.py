@@ -41,7 +41,7 @@ def _tokens(text: str) -> list[str]:
     chars = text.strip()
     i = 0
     while i < len(chars):
-        if chars[i] == "-" and i + 1 < len(chars):
+        if chars[i] == "-":  # a sign belongs to the next character (a '-' at the end alone)
             out.append(chars[i : i + 2])
             i += 2
         else:
@@ -51,15 +51,16 @@ def _tokens(text: str) -> list[str]:
 
 
 def _velocity(token: str, a: Fraction, site: int) -> Fraction:
-    sign, body = (-1, token[1:]) if token.startswith("-") else (1, token)
+    negative = token.startswith("-")
+    body = token[1:] if negative else token
     if body == "a":
-        return sign * a
+        return -a if negative else a
     canonical = all(part == "0" or not part.startswith("0") for part in body.split("/"))
     try:
-        if body and canonical and body != "-0" and all(ch in DIGITS or ch == "/" for ch in body):
-            value = sign * to_fraction(body, f"site {site}")
-            if not (sign < 0 and value == 0):
-                return value
+        if body and canonical and all(ch in DIGITS or ch == "/" for ch in body):
+            value = to_fraction(body, f"site {site}")
+            if not (negative and value == 0):  # '-0' is refused
+                return -value if negative else value
     except (ValueError, ZeroDivisionError):
         pass
     raise ModelError(

@@ -8,6 +8,7 @@ theorem), never the function under test read back.
 from __future__ import annotations
 
 from fractions import Fraction as F
+from pathlib import Path
 
 import pytest
 from blank_traffic.spec import HOLE, ModelError, NotAdmissible, limits, parse
@@ -521,3 +522,99 @@ def test_first_local_maximum_is_the_definition() -> None:
     assert c.first_local_maximum(x, 0, F(2, 3)) is None
     assert c.first_local_maximum(x, 3, F(1, 3)) == 7  # 1/3, 1/2 (last, rising)
     assert c.first_local_maximum(x, 0, F(3, 5)) == 3
+
+
+# --- spec/limits.py, spec/notation.py, spec/signed.py: the survivors of the dde1d5f run ----
+
+
+def test_machine_memory_is_the_kernel_total() -> None:
+    # Linux: SC_PHYS_PAGES x SC_PAGE_SIZE is MemTotal of /proc/meminfo (kB), read here
+    # independently
+    meminfo = Path("/proc/meminfo")
+    if not meminfo.exists():
+        pytest.skip("no /proc/meminfo on this system")
+    total = int(meminfo.read_text().split("\n")[0].split()[1]) * 1024
+    assert limits.machine_memory() == total
+
+
+def test_count_and_work_limits() -> None:
+    assert limits.count_text(2**999) == "5.36e+300"  # 1000 bits: still a float
+    assert limits.count_text(2**1000) == "10^301"
+    with pytest.raises(ModelError) as err:
+        limits.check_work(5, "job", default=4)
+    assert str(err.value) == (
+        "job would take about 5 site updates, more than the limit of 4 (spec.MAX_WORK); "
+        "ask for less, or pass max_work= to lift the limit"
+    )
+    limits.check_work(1, "job", max_work=1)  # a limit of one unit is a limit
+
+
+NOTATION_MESSAGES = [
+    (
+        lambda: spec.parse(5, "1/2"),
+        "text must be a str in the paper's notation such as '01..1.', got int 5",
+    ),
+    (
+        lambda: spec.parse("0-", "1/2"),
+        "site 1: cannot read token '-'; use '.', an integer, 'a', or a rational like '3/4'",
+    ),
+    (
+        lambda: spec.parse_signed("-0", "1/2"),
+        "site 0: cannot read token '-0'; use '.', an integer, 'a', or a rational like '3/4'",
+    ),
+    (lambda: spec.parse_signed("1", "1/2", origin="x"), "origin must be a whole number, got 'x'"),
+    (lambda: spec.render((F(0),), "1/2", 5), "sep must be a str such as ' ' or None, got 5"),
+    (lambda: spec.render_signed([], "1/2", "x", 2), "start must be a whole number, got 'x'"),
+    (lambda: spec.render_signed([], "1/2", 0, "y"), "stop must be a whole number, got 'y'"),
+    (
+        lambda: spec.render_signed([], "1/2", 3, 2),
+        "stop = 2 is below start = 3; render sites start..stop-1",
+    ),
+    (
+        lambda: spec.signed_step(5, "1/2"),
+        "particles: expected a sequence of velocities (hole -1), got int 5",
+    ),
+]
+
+
+@pytest.mark.parametrize(("call", "expected"), NOTATION_MESSAGES)
+def test_notation_messages(call, expected: str) -> None:
+    with pytest.raises(ModelError) as err:
+        call()
+    assert str(err.value) == expected
+
+
+def test_signed_notation_by_hand() -> None:
+    # origin may be negative; a sign binds to the next token, '-0' is no velocity
+    assert spec.parse_signed("1 . -1", "1/2", origin=-2) == ((-2, 1), (0, -1))
+    assert spec.parse_signed("1.-a", "1/2") == ((0, 1), (2, F(-1, 2)))
+    assert spec.parse_signed("a -a", "1/3") == ((0, F(1, 3)), (1, F(-1, 3)))
+    assert spec.render((F(0), H, F(1)), "1/2", " ") == "0 . 1"
+    p = ((-2, F(1)), (0, F(-1)), (4, F(1, 2)))
+    # sites -3..1: site -2 is the first inside, 0 the last particle inside; 4 outside
+    assert spec.render_signed(p, "1/2", -3, 2) == ". 1 . -1 ."
+    assert spec.render_signed(p, "1/2", -2, 4) == "1 . -1 . . ."  # start included, stop not
+    assert spec.render_signed(p, "1/2", 0, 5) == "-1 . . . a"
+    assert spec.render_signed(p, "1/2", 3, 3) == ""  # an empty row
+    with pytest.raises(
+        ModelError,
+        match=r"^render_signed: a row of 10{18} sites would need "
+        r"about 6\.94 EiB of memory, more than the limit of ",
+    ):
+        spec.render_signed([], "1/2", -(10**18), 0)
+
+
+def test_signed_corrections_by_hand() -> None:
+    from blank_traffic.spec import signed
+
+    literal, figure = signed.RULES["literal"], signed.RULES["figure"]
+    # (e:adm-cor1), literal: only where (e:adm) fails for the pair with the next particle;
+    # (0, 5/2), (3, 0): 3 > max{0, 5/2, 0, 5/2} holds, so 5/2 stays (the next but one,
+    # (4, -1), is not its neighbour); (3, 0), (4, -1): 1 > max{0, 0, 1, 1} fails: min{0, 0}
+    sites, vel = [0, 3, 4], [F(5, 2), F(0), F(-1)]
+    assert signed.correct_forward(sites, vel, literal) == [F(5, 2), 0, -1]
+    # (e:adm-cor2) from the second particle on: the first has no particle behind it
+    assert signed.correct_backward([0, 5], [F(-1), F(0)], figure) == [-1, 0]
+    # room behind the second: 5 - 0 - 1 - max{0, x_{(i-1)_-} = 0} = 4; printed: max{-3, 4}
+    assert signed.correct_backward([0, 5], [F(0), F(-3)], literal) == [0, 4]
+    assert signed.correct_backward([0, 5], [F(0), F(-3)], figure) == [0, -3]
