@@ -150,7 +150,7 @@ def time_average_velocity(
     if total % len(state):
         raise ClaimViolation(f"over a period the particles covered {total}, not a multiple of L")
     r = total // len(state)
-    periods = count // gcd(count, r) if r else 1
+    periods = count // gcd(count, r)  # gcd(N, 0) = N: one period when no one moves
     covered = set(distances(state, acc, vmax, periods * period, "ring"))
     if len(covered) != 1:
         raise ClaimViolation(f"Lemma 2.2: particles covered different distances {covered}")

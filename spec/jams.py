@@ -323,9 +323,8 @@ def lifetime_by_theorem(
     """(e:life-time) tau(J) = W(BA(J)) with BA from ``basin_by_theorem`` under ``cond``; for
     k = -infinity BA is the whole left tail (the footnote), whose weight on the line is
     W(x[0, m])."""
-    k = basin_by_theorem(x, n, m, a, cond)
-    lo, hi = check_site(n, "n"), check_site(m, "m")
-    return weight(x, min(lo, 0) if k is None else k, hi, a)
+    k = basin_by_theorem(x, n, m, a, cond)  # checks x, n and m
+    return weight(x, min(n, 0) if k is None else k, m, a)
 
 
 def basin_by_dynamics(

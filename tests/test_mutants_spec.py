@@ -618,3 +618,183 @@ def test_signed_corrections_by_hand() -> None:
     # room behind the second: 5 - 0 - 1 - max{0, x_{(i-1)_-} = 0} = 4; printed: max{-3, 4}
     assert signed.correct_backward([0, 5], [F(0), F(-3)], literal) == [0, 4]
     assert signed.correct_backward([0, 5], [F(0), F(-3)], figure) == [0, -3]
+
+
+# --- spec/averages.py, model.py, params.py, jams.py: the survivors of the dde1d5f run -----
+
+
+def one_at_rest() -> spec.Config:
+    return (F(0), H, H, H)  # L = 4, N = 1: state_bytes 64 + 8 * 4 + ENTRY_BYTES
+
+
+def tav_message(call) -> str:
+    with pytest.raises(ModelError) as err:
+        call()
+    return str(err.value)
+
+
+def test_time_average_velocity_default_caps(monkeypatch: pytest.MonkeyPatch) -> None:
+    from blank_traffic.spec import averages
+
+    monkeypatch.setattr(averages, "MAX_WORK", 40)  # default cap MAX_WORK // L = 10
+    monkeypatch.setattr(averages, "QUICK_WORK", 20)  # the quick cap 20 // L = 5
+    # ceil(v/a) = 100 > 10: the quick cap, and the refusal says why
+    assert tav_message(lambda: spec.time_average_velocity(one_at_rest(), "1/100")) == (
+        "max_steps: the orbit did not repeat within 5 steps (default spec.MAX_WORK // L = 10)"
+        "; at a = 1/100 a particle needs ceil(v/a) = 100 steps to reach v from rest, more "
+        "than the default cap; pass a larger max_steps"
+    )
+    # ceil(v/a) = 10 = the default cap: the whole cap; velocity 1 at step 10, the orbit
+    # repeats at step 14
+    assert tav_message(lambda: spec.time_average_velocity(one_at_rest(), "1/10")) == (
+        "max_steps: the orbit did not repeat within 10 steps (default spec.MAX_WORK // L = "
+        "10); pass a larger max_steps"
+    )
+    monkeypatch.setattr(averages, "QUICK_WORK", 2)  # 2 // L = 0: at least one step
+    assert "within 1 steps (default spec.MAX_WORK // L = 10); at a = 1/100" in tav_message(
+        lambda: spec.time_average_velocity(one_at_rest(), "1/100")
+    )
+    monkeypatch.setattr(averages, "MAX_WORK", 4)  # 4 // 8 = 0: at least one step
+    assert tav_message(lambda: spec.time_average_velocity(X, "1/2")).startswith(
+        "max_steps: the orbit did not repeat within 1 steps (default spec.MAX_WORK // L = 1)"
+        "; at a = 1/2 a particle needs ceil(v/a) = 2 steps"
+    )
+    # the table of states within MAX_MEMORY: 308 bytes a state (64 + 32 + 112 + 100)
+    per_state = 64 + 8 * 4 + spec.model.ENTRY_BYTES + 100
+    monkeypatch.setattr(averages, "MAX_WORK", 40)
+    monkeypatch.setattr(averages, "MAX_MEMORY", 3 * per_state)
+    monkeypatch.setattr(averages, "QUICK_WORK", 10**6)
+    assert tav_message(lambda: spec.time_average_velocity(one_at_rest(), "1/100")).startswith(
+        "max_steps: the orbit did not repeat within 3 steps (default spec.MAX_WORK // L = 3)"
+    )
+
+
+def test_time_average_velocity_explicit_cap(monkeypatch: pytest.MonkeyPatch) -> None:
+    from blank_traffic.spec import averages
+
+    monkeypatch.setattr(averages, "MAX_WORK", 44)  # the default shown: 44 // 8 = 5
+    assert tav_message(lambda: spec.time_average_velocity(X, "1/100", max_steps=3)) == (
+        "max_steps: the orbit did not repeat within 3 steps (default spec.MAX_WORK // L = 5); "
+        "pass a larger max_steps"
+    )
+    monkeypatch.setattr(averages, "MAX_WORK", 4)
+    assert "(default spec.MAX_WORK // L = 1); pass" in tav_message(
+        lambda: spec.time_average_velocity(X, "1/100", max_steps=3)
+    )
+    assert tav_message(lambda: spec.time_average_velocity(X, "1/2", max_steps=0)) == (
+        "max_steps must be a whole number >= 1, got 0"
+    )
+    # a fixed point repeats after one step; a particle driving round 2 sites after two
+    assert spec.time_average_velocity((F(0), F(0)), "1/2", max_steps=1) == 0
+    assert spec.time_average_velocity((F(1), H), 1, max_steps=2) == 1
+    assert tav_message(lambda: spec.time_average_velocity((F(1), H), 1, max_steps=1)).startswith(
+        "max_steps: the orbit did not repeat within 1 steps"
+    )
+    # keeping 10 states of 308 bytes: 3080 bytes fit, one byte less does not
+    per_state = 64 + 8 * 4 + spec.model.ENTRY_BYTES + 100
+    x = one_at_rest()
+    assert spec.time_average_velocity(x, "1/2", max_steps=10, max_memory=10 * per_state) == 1
+    assert tav_message(
+        lambda: spec.time_average_velocity(x, "1/2", max_steps=10, max_memory=10 * per_state - 1)
+    ) == (
+        "time_average_velocity: 10 states would need about 3.01 KiB of memory, more than the "
+        "limit of 3.01 KiB; ask for less, or pass max_memory= to lift the limit"
+    )
+
+
+def test_orbit_step_and_admissibility_defaults() -> None:
+    x = (F(1), H, H, H)
+    assert spec.orbit(x, "1/2") == (x, (H, F(1), H, H))  # one step, v = 1
+    assert spec.step(x, "1/2") == (H, F(1), H, H)  # v = 1 caps 1 + 1/2
+    assert not spec.is_admissible((F(2), H, H, H))  # |x_i| <= v = 1
+    assert spec.is_admissible((F(2), H, H, H), 2)
+    size = 64 + 8 * len(X) + spec.model.ENTRY_BYTES * 4  # state_bytes(X): 4 particles
+    assert len(spec.orbit(X, "1/2", steps=9, max_memory=10 * size)) == 10
+    assert tav_message(lambda: spec.orbit(X, "1/2", steps=9, max_memory=10 * size - 1)) == (
+        "orbit: 10 configurations would need about 5.62 KiB of memory, more than the limit of "
+        "5.62 KiB; ask for less, or pass max_memory= to lift the limit"
+    )
+    assert spec.travel((), "1/2", steps=5, max_work=5) == ()  # an empty window costs a step
+
+
+def test_sigma_refuses_what_it_cannot_shift() -> None:
+    # 0 + 3/2 >= i_+ = 1 although [3/2] = 1 and the particle ahead moves on: no collision
+    with pytest.raises(NotAdmissible):
+        spec.sigma((F(3, 2), F(1), H, H), "line")
+    # on the ring the particle at 3 has i_+ = 4 (site 0 again): 3 + 1 < 4 fails
+    with pytest.raises(NotAdmissible):
+        spec.sigma((F(1), H, H, F(1)))
+    assert spec.sigma((F(1), H, H, F(1)), "line") == (H, F(1), H, H, F(1))
+
+
+PARAM_MESSAGES = [
+    (lambda: spec.density(X, "x"), "n must be a whole number, got 'x'"),
+    (lambda: spec.density(X, 0, "y"), "m must be a whole number, got 'y'"),
+    (lambda: spec.n_particles(X, "x", 1), "n must be a whole number, got 'x'"),
+    (lambda: spec.n_particles(X, 0, "y"), "m must be a whole number, got 'y'"),
+    (
+        lambda: spec.basin_by_dynamics(parse("a....00", "1/2"), 5, "y", "1/2"),
+        "m must be a whole number, got 'y'",
+    ),
+    (
+        lambda: spec.to_fraction("1" * 203, "x"),
+        "x: '11111111111111111111'... is too long to be a parameter",
+    ),
+    (
+        lambda: spec.to_fraction("1" * 202, "x"),
+        "x: numerator or denominator has more than 100 digits; use a smaller number",
+    ),
+    (
+        lambda: spec.to_fraction("\u0663", "x"),
+        "x: cannot read '\u0663' as a number; write e.g. '1/3', '2' or '0.25' (ASCII digits)",
+    ),
+    (
+        lambda: spec.to_fraction("1e101", "x"),
+        "x: the exponent of '1e101' is beyond +-100; use a smaller number",
+    ),
+    (
+        lambda: spec.to_fraction("1e100", "x"),
+        "x: numerator or denominator has more than 100 digits; use a smaller number",
+    ),
+    (
+        lambda: spec.to_fraction("1/0", "x"),
+        "x: cannot read '1/0' as a number; write e.g. '1/3', '2' or '0.25'",
+    ),
+]
+
+
+@pytest.mark.parametrize(("call", "expected"), PARAM_MESSAGES)
+def test_param_messages(call, expected: str) -> None:
+    assert tav_message(call) == expected
+
+
+def test_shown() -> None:
+    from blank_traffic.spec.params import shown
+
+    class Broken:
+        def __repr__(self) -> str:
+            raise RuntimeError("no repr")
+
+    assert shown(2**127) == repr(2**127)  # 128 bits, 39 digits: printed
+    assert shown(2**128) == "an integer of about 39 digits"  # 129 bits
+    assert shown(Broken()) == "a Broken"
+    assert shown("x" * 38) == repr("x" * 38)  # 40 characters with the quotes
+    assert shown("x" * 39) == "'" + "x" * 36 + "..."  # 41: cut to 37 and '...'
+
+
+def test_n_particles_and_basin_by_dynamics_by_hand(monkeypatch: pytest.MonkeyPatch) -> None:
+    import importlib
+
+    jams = importlib.import_module("blank_traffic.spec.jams")  # spec.jams is the function
+    assert spec.n_particles(X, 0, 3) == 2
+    assert spec.n_particles(X, 2, 7) == 2
+    # a....00, a = 1/2: the particle at 0 reaches v = 1 and stays behind the jam when v = 1;
+    # with v = 2 it catches up and joins J(t)
+    x = parse("a....00", "1/2")
+    assert spec.basin_by_dynamics(x, 5, 6, "1/2") == (5, 6)
+    assert spec.basin_by_dynamics(x, 5, 6, "1/2", 2) == (0, 5, 6)
+    monkeypatch.setattr(jams, "MAX_WORK", 7)  # cap 7 // 7 = 1 step
+    assert tav_message(lambda: spec.basin_by_dynamics(x, 5, 6, "1/2")) == (
+        "horizon: J(t) is still alive after 1 steps (spec.MAX_WORK // L) and may live up to "
+        "w (m + 1) = 14; pass horizon= to follow it that far"
+    )
