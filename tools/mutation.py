@@ -52,8 +52,8 @@ TESTS = {
         "tests/test_impl_errors.py",
         "tests/test_mutants_spec.py",
         # the tests that reach spec/constructions.py (the start families), the corrected
-        # Theorem 2.1 (basin_corrected) and the limits' messages: without them those 537
-        # mutants were "no tests" in the full spec run at b09077e (not yet rerun with them)
+        # Theorem 2.1 (basin_corrected) and the limits' messages: without them 537 mutants
+        # were "no tests" at b09077e; with them the run at 48557b1 reached every mutant
         "tests/test_experiments_constructions.py",
         "tests/test_errata.py",
         "tests/test_limits.py",
