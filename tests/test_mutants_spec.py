@@ -445,9 +445,7 @@ CONSTRUCTION_MESSAGES = [
 
 @pytest.mark.parametrize(("call", "expected"), CONSTRUCTION_MESSAGES)
 def test_construction_messages(call, expected: str) -> None:
-    with pytest.raises(ModelError) as err:
-        call()
-    assert str(err.value) == expected
+    assert message(call) == expected
 
 
 def test_small_rings_and_counts() -> None:
@@ -579,9 +577,7 @@ NOTATION_MESSAGES = [
 
 @pytest.mark.parametrize(("call", "expected"), NOTATION_MESSAGES)
 def test_notation_messages(call, expected: str) -> None:
-    with pytest.raises(ModelError) as err:
-        call()
-    assert str(err.value) == expected
+    assert message(call) == expected
 
 
 def test_signed_notation_by_hand() -> None:
@@ -627,35 +623,29 @@ def one_at_rest() -> spec.Config:
     return (F(0), H, H, H)  # L = 4, N = 1: state_bytes 64 + 8 * 4 + ENTRY_BYTES
 
 
-def tav_message(call) -> str:
-    with pytest.raises(ModelError) as err:
-        call()
-    return str(err.value)
-
-
 def test_time_average_velocity_default_caps(monkeypatch: pytest.MonkeyPatch) -> None:
     from blank_traffic.spec import averages
 
     monkeypatch.setattr(averages, "MAX_WORK", 40)  # default cap MAX_WORK // L = 10
     monkeypatch.setattr(averages, "QUICK_WORK", 20)  # the quick cap 20 // L = 5
     # ceil(v/a) = 100 > 10: the quick cap, and the refusal says why
-    assert tav_message(lambda: spec.time_average_velocity(one_at_rest(), "1/100")) == (
+    assert message(lambda: spec.time_average_velocity(one_at_rest(), "1/100")) == (
         "max_steps: the orbit did not repeat within 5 steps (default spec.MAX_WORK // L = 10)"
         "; at a = 1/100 a particle needs ceil(v/a) = 100 steps to reach v from rest, more "
         "than the default cap; pass a larger max_steps"
     )
     # ceil(v/a) = 10 = the default cap: the whole cap; velocity 1 at step 10, the orbit
     # repeats at step 14
-    assert tav_message(lambda: spec.time_average_velocity(one_at_rest(), "1/10")) == (
+    assert message(lambda: spec.time_average_velocity(one_at_rest(), "1/10")) == (
         "max_steps: the orbit did not repeat within 10 steps (default spec.MAX_WORK // L = "
         "10); pass a larger max_steps"
     )
     monkeypatch.setattr(averages, "QUICK_WORK", 2)  # 2 // L = 0: at least one step
-    assert "within 1 steps (default spec.MAX_WORK // L = 10); at a = 1/100" in tav_message(
+    assert "within 1 steps (default spec.MAX_WORK // L = 10); at a = 1/100" in message(
         lambda: spec.time_average_velocity(one_at_rest(), "1/100")
     )
     monkeypatch.setattr(averages, "MAX_WORK", 4)  # 4 // 8 = 0: at least one step
-    assert tav_message(lambda: spec.time_average_velocity(X, "1/2")).startswith(
+    assert message(lambda: spec.time_average_velocity(X, "1/2")).startswith(
         "max_steps: the orbit did not repeat within 1 steps (default spec.MAX_WORK // L = 1)"
         "; at a = 1/2 a particle needs ceil(v/a) = 2 steps"
     )
@@ -664,7 +654,7 @@ def test_time_average_velocity_default_caps(monkeypatch: pytest.MonkeyPatch) -> 
     monkeypatch.setattr(averages, "MAX_WORK", 40)
     monkeypatch.setattr(averages, "MAX_MEMORY", 3 * per_state)
     monkeypatch.setattr(averages, "QUICK_WORK", 10**6)
-    assert tav_message(lambda: spec.time_average_velocity(one_at_rest(), "1/100")).startswith(
+    assert message(lambda: spec.time_average_velocity(one_at_rest(), "1/100")).startswith(
         "max_steps: the orbit did not repeat within 3 steps (default spec.MAX_WORK // L = 3)"
     )
 
@@ -673,28 +663,28 @@ def test_time_average_velocity_explicit_cap(monkeypatch: pytest.MonkeyPatch) -> 
     from blank_traffic.spec import averages
 
     monkeypatch.setattr(averages, "MAX_WORK", 44)  # the default shown: 44 // 8 = 5
-    assert tav_message(lambda: spec.time_average_velocity(X, "1/100", max_steps=3)) == (
+    assert message(lambda: spec.time_average_velocity(X, "1/100", max_steps=3)) == (
         "max_steps: the orbit did not repeat within 3 steps (default spec.MAX_WORK // L = 5); "
         "pass a larger max_steps"
     )
     monkeypatch.setattr(averages, "MAX_WORK", 4)
-    assert "(default spec.MAX_WORK // L = 1); pass" in tav_message(
+    assert "(default spec.MAX_WORK // L = 1); pass" in message(
         lambda: spec.time_average_velocity(X, "1/100", max_steps=3)
     )
-    assert tav_message(lambda: spec.time_average_velocity(X, "1/2", max_steps=0)) == (
+    assert message(lambda: spec.time_average_velocity(X, "1/2", max_steps=0)) == (
         "max_steps must be a whole number >= 1, got 0"
     )
     # a fixed point repeats after one step; a particle driving round 2 sites after two
     assert spec.time_average_velocity((F(0), F(0)), "1/2", max_steps=1) == 0
     assert spec.time_average_velocity((F(1), H), 1, max_steps=2) == 1
-    assert tav_message(lambda: spec.time_average_velocity((F(1), H), 1, max_steps=1)).startswith(
+    assert message(lambda: spec.time_average_velocity((F(1), H), 1, max_steps=1)).startswith(
         "max_steps: the orbit did not repeat within 1 steps"
     )
     # keeping 10 states of 308 bytes: 3080 bytes fit, one byte less does not
     per_state = 64 + 8 * 4 + spec.model.ENTRY_BYTES + 100
     x = one_at_rest()
     assert spec.time_average_velocity(x, "1/2", max_steps=10, max_memory=10 * per_state) == 1
-    assert tav_message(
+    assert message(
         lambda: spec.time_average_velocity(x, "1/2", max_steps=10, max_memory=10 * per_state - 1)
     ) == (
         "time_average_velocity: 10 states would need about 3.01 KiB of memory, more than the "
@@ -710,7 +700,7 @@ def test_orbit_step_and_admissibility_defaults() -> None:
     assert spec.is_admissible((F(2), H, H, H), 2)
     size = 64 + 8 * len(X) + spec.model.ENTRY_BYTES * 4  # state_bytes(X): 4 particles
     assert len(spec.orbit(X, "1/2", steps=9, max_memory=10 * size)) == 10
-    assert tav_message(lambda: spec.orbit(X, "1/2", steps=9, max_memory=10 * size - 1)) == (
+    assert message(lambda: spec.orbit(X, "1/2", steps=9, max_memory=10 * size - 1)) == (
         "orbit: 10 configurations would need about 5.62 KiB of memory, more than the limit of "
         "5.62 KiB; ask for less, or pass max_memory= to lift the limit"
     )
@@ -765,7 +755,7 @@ PARAM_MESSAGES = [
 
 @pytest.mark.parametrize(("call", "expected"), PARAM_MESSAGES)
 def test_param_messages(call, expected: str) -> None:
-    assert tav_message(call) == expected
+    assert message(call) == expected
 
 
 def test_shown() -> None:
@@ -794,7 +784,7 @@ def test_n_particles_and_basin_by_dynamics_by_hand(monkeypatch: pytest.MonkeyPat
     assert spec.basin_by_dynamics(x, 5, 6, "1/2") == (5, 6)
     assert spec.basin_by_dynamics(x, 5, 6, "1/2", 2) == (0, 5, 6)
     monkeypatch.setattr(jams, "MAX_WORK", 7)  # cap 7 // 7 = 1 step
-    assert tav_message(lambda: spec.basin_by_dynamics(x, 5, 6, "1/2")) == (
+    assert message(lambda: spec.basin_by_dynamics(x, 5, 6, "1/2")) == (
         "horizon: J(t) is still alive after 1 steps (spec.MAX_WORK // L) and may live up to "
         "w (m + 1) = 14; pass horizon= to follow it that far"
     )
