@@ -24,29 +24,15 @@ import sys
 import time
 from fractions import Fraction
 
-import blank_traffic.spec as spec
 import numpy as np
 from blank_traffic.search import enumerate as en
 from blank_traffic.search import exhaustive as ex
-from blank_traffic.search import kernels
-from blank_traffic.search.claims import Claim, Domain, Instance
+from blank_traffic.search import kernels, registry
+from blank_traffic.search.claims import Claim, Domain
 
-
-def printed(inst: Instance) -> bool:
-    assert inst.jam is not None
-    n, m = inst.jam
-    life = spec.lifetime(inst.config, n, m, inst.a, inst.v)
-    return life == spec.lifetime_by_theorem(inst.config, n, m, inst.a)
-
-
-def corrected(inst: Instance) -> bool:
-    assert inst.jam is not None
-    n, m = inst.jam
-    k = spec.basin_by_theorem(inst.config, n, m, inst.a, "corrected")
-    return spec.lifetime(inst.config, n, m, inst.a, inst.v) == spec.weight(
-        inst.config, k, m, inst.a
-    )
-
+#: Theorem 2.1 printed and corrected, by the spec (the registry's predicates)
+printed = registry.theorem_2_1("printed")
+corrected = registry.theorem_2_1("corrected")
 
 DOMAIN = Domain(("line",), (Fraction(1, 2),), (Fraction(1),), 8, jam_claim=True)
 CLAIMS = {

@@ -79,7 +79,11 @@ def is_jam_site(z: Fraction) -> bool:
 
 def jams(x: Sequence[object], boundary: str = "line") -> tuple[JamSegment, ...]:
     """(e:jam-def1)-(e:jam-def2): all (n, m) with 0 <= x_i < 1 on [n, m], x_{n-1} < 0,
-    |x_{m+1}| >= 1.  On a ring n is in 0..L-1 and m = n + length - 1 may pass L - 1."""
+    |x_{m+1}| >= 1.  On a ring n is in 0..L-1 and m = n + length - 1 may pass L - 1.
+
+    The walk right from n needs no bound: it stops at a hole, and there is one before
+    n + L - 1 (on the ring that site is n - 1, a hole; on the line every site past the
+    window is one)."""
     check_boundary(boundary)
     config = as_config(x)
     size = len(config)
@@ -92,7 +96,7 @@ def jams(x: Sequence[object], boundary: str = "line") -> tuple[JamSegment, ...]:
         if not (is_jam_site(site(n)) and site(n - 1) < 0):
             continue
         m = n
-        while m + 1 < n + size and is_jam_site(site(m + 1)):
+        while is_jam_site(site(m + 1)):
             m += 1
         if abs(site(m + 1)) >= 1:
             found.append((n, m))

@@ -788,3 +788,98 @@ def test_n_particles_and_basin_by_dynamics_by_hand(monkeypatch: pytest.MonkeyPat
         "horizon: J(t) is still alive after 1 steps (spec.MAX_WORK // L) and may live up to "
         "w (m + 1) = 14; pass horizon= to follow it that far"
     )
+
+
+# --- spec/jams.py: the survivors of the 48557b1 run -------------------------------------
+
+
+def site_message(value: object, name: str) -> str:
+    return message(lambda: whole(value, name, None))
+
+
+JAM_MESSAGES = [
+    ("weight n", lambda: spec.weight(X, "x", 1, "1/2"), site_message("x", "n")),
+    ("weight m", lambda: spec.weight(X, 0, "x", "1/2"), site_message("x", "m")),
+    ("lifetime n", lambda: spec.lifetime(X, "x", 0, "1/2"), site_message("x", "n")),
+    ("lifetime m", lambda: spec.lifetime(X, 0, "x", "1/2"), site_message("x", "m")),
+    # basin_by_theorem and jam_history leave n and m to check_jam
+    ("check_jam n", lambda: spec.basin_by_theorem(X, "x", 0, "1/2"), site_message("x", "n")),
+    ("check_jam m", lambda: spec.basin_by_theorem(X, 0, "x", "1/2"), site_message("x", "m")),
+    (
+        "jam_history n",
+        lambda: list(spec.jam_history(X, "x", 0, "1/2", 1, 1)),
+        site_message("x", "n"),
+    ),
+    (
+        "jam_history horizon",
+        lambda: list(spec.jam_history(X, 0, 0, "1/2", 1, "x")),
+        bad("x", "horizon", lambda value, name: whole(value, name)),
+    ),
+    (
+        "cond unknown",
+        lambda: spec.basin_by_theorem(X, 0, 0, "1/2", cond="nope"),
+        "cond must be one of 'printed', 'shifted', 'corrected' (or a spec.BasinCondition), "
+        "got 'nope'",
+    ),
+    (
+        "cond unhashable",  # a list cannot even be looked up in the table
+        lambda: spec.basin_by_theorem(X, 0, 0, "1/2", cond=["printed"]),
+        "cond must be one of 'printed', 'shifted', 'corrected' (or a spec.BasinCondition), "
+        "got ['printed']",
+    ),
+]
+
+
+@pytest.mark.parametrize(
+    ("call", "expected"), [e[1:] for e in JAM_MESSAGES], ids=[e[0] for e in JAM_MESSAGES]
+)
+def test_jam_messages(call, expected: str) -> None:
+    assert message(call) == expected
+
+
+def test_site_and_horizon_messages_written_out() -> None:
+    assert site_message("x", "n") == "n must be a whole number, got 'x'"
+    assert bad("x", "horizon", lambda value, name: whole(value, name)) == (
+        "horizon must be a whole number >= 0, got 'x'"
+    )
+
+
+def test_counts_past_the_window() -> None:
+    # X has particles at 0, 1, 4, 6 in a window of 8; on the line every other site is a hole
+    assert spec.n_particles(X, 0, 20) == 4
+    assert spec.n_particles(X, -5, 20) == 4
+    assert spec.n_holes(X, 0, 20) == 21 - 4
+    assert spec.n_particles(X, 5, 7) == 1
+
+
+def test_jam_history_stops_at_the_horizon() -> None:
+    # 0 0 . with v = 1/2: no particle ever reaches velocity 1, so J = x[0, 1] outlives every
+    # horizon and the history is the horizon + 1 pairs t = 0..horizon
+    x = parse("00.", "1/2")
+    assert spec.jams(x) == ((0, 1),)
+    assert len(list(spec.jam_history(x, 0, 1, "1/2", "1/2", 3))) == 4
+    assert spec.lifetime(x, 0, 1, "1/2", "1/2", horizon=3) is None
+
+
+def test_within_work_cap_at_its_boundary(monkeypatch: pytest.MonkeyPatch) -> None:
+    import importlib
+
+    jams = importlib.import_module("blank_traffic.spec.jams")
+    # one particle at rest on one site, a = 1/4: J(t) is the particle while its velocity
+    # 0, 1/4, 1/2, 3/4 is below 1, so the history is t = 0..3 and tau = 4 = w (m + 1)
+    x = (F(0),)
+    assert spec.lifetime(x, 0, 0, "1/4") == 4
+    monkeypatch.setattr(jams, "MAX_WORK", 3)  # cap 3 // 1 = 3: t = 3 is still allowed
+    assert spec.lifetime(x, 0, 0, "1/4") == 4
+    monkeypatch.setattr(jams, "MAX_WORK", 2)  # cap 2 // 1 = 2: refused at t = 3
+    assert message(lambda: spec.lifetime(x, 0, 0, "1/4")) == (
+        "horizon: J(t) is still alive after 2 steps (spec.MAX_WORK // L) and may live up to "
+        "w (m + 1) = 4; pass horizon= to follow it that far"
+    )
+    assert spec.lifetime(x, 0, 0, "1/4", horizon=4) == 4  # an explicit horizon is not capped
+    # a....00, a = 1/2, L = 7: cap 7 // 7 = 1 step, and the message names the bound 14
+    monkeypatch.setattr(jams, "MAX_WORK", 7)
+    assert message(lambda: spec.lifetime(parse("a....00", "1/2"), 5, 6, "1/2")) == (
+        "horizon: J(t) is still alive after 1 steps (spec.MAX_WORK // L) and may live up to "
+        "w (m + 1) = 14; pass horizon= to follow it that far"
+    )

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from blank_traffic.search import enumerate as en
 from blank_traffic.search import exhaustive as ex
-from blank_traffic.search import kernels
+from blank_traffic.search import kernels, registry
 from blank_traffic.search.claims import Claim, Domain, Instance
 
 from blank_traffic import spec
@@ -118,20 +118,9 @@ def test_jams_kernel_is_spec_jams(boundary):
 # --- claims for the engine (the registry's own are tested in test_search_exhaustive_registry)
 
 
-def printed(inst: Instance) -> bool:
-    assert inst.jam is not None
-    n, m = inst.jam
-    life = spec.lifetime(inst.config, n, m, inst.a, inst.v)
-    return life == spec.lifetime_by_theorem(inst.config, n, m, inst.a)
-
-
-def corrected(inst: Instance) -> bool:
-    assert inst.jam is not None
-    n, m = inst.jam
-    k = spec.basin_by_theorem(inst.config, n, m, inst.a, "corrected")
-    life = spec.lifetime(inst.config, n, m, inst.a, inst.v)
-    return life == spec.weight(inst.config, k, m, inst.a)
-
+#: Theorem 2.1 printed and corrected, by the spec (the registry's predicates)
+printed = registry.theorem_2_1("printed")
+corrected = registry.theorem_2_1("corrected")
 
 THEOREM = Domain(
     ("line",),

@@ -8,28 +8,15 @@ from fractions import Fraction as F
 
 import pytest
 from blank_traffic.search import exhaustive as ex
+from blank_traffic.search import registry
 from blank_traffic.search.claims import Claim, Domain, Instance
-
-from blank_traffic import spec
 
 distributed = pytest.importorskip("distributed")
 
 
-def printed(inst: Instance) -> bool:
-    assert inst.jam is not None
-    n, m = inst.jam
-    life = spec.lifetime(inst.config, n, m, inst.a, inst.v)
-    return life == spec.lifetime_by_theorem(inst.config, n, m, inst.a)
-
-
-def corrected(inst: Instance) -> bool:
-    assert inst.jam is not None
-    n, m = inst.jam
-    k = spec.basin_by_theorem(inst.config, n, m, inst.a, "corrected")
-    return spec.lifetime(inst.config, n, m, inst.a, inst.v) == spec.weight(
-        inst.config, k, m, inst.a
-    )
-
+#: Theorem 2.1 printed and corrected, by the spec (the registry's predicates)
+printed = registry.theorem_2_1("printed")
+corrected = registry.theorem_2_1("corrected")
 
 THEOREM = Domain(("line",), (F(1, 2),), (F(1),), 6, jam_claim=True)
 PRINTED = Claim(
