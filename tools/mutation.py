@@ -14,9 +14,11 @@ The mutmut settings are [tool.mutmut] in pyproject.toml (paths relative to the s
 tree); ``TARGET`` narrows ``only_mutate`` to one part.
 
     python tools/mutation.py spec|impl|proofs|all [--max-children N] [--mutants NAME ...]
+                             [--stage DIR]
 
-Writes results-TARGET.txt in build/mutation (every mutant and its status) and prints the
-counts, the score and the wall time.  Killed means a test failed, timed out, or the
+Writes results-TARGET.txt in the stage directory (build/mutation unless --stage: one
+directory per concurrent run) with every mutant and its status, and prints the counts,
+the score and the wall time.  Killed means a test failed, timed out, or the
 mutant crashed the test process; the score is killed / (all - skipped), so a mutant that
 no selected test reaches counts as a survivor.
 """
@@ -74,23 +76,23 @@ def toml_list(values: list[str]) -> str:
     return "[" + ", ".join(f'"{v}"' for v in values) + "]"
 
 
-def stage(target: str) -> None:
-    """Copy the package into build/mutation in its installed layout (keeps mutants/ if the
+def stage(target: str, where: Path) -> None:
+    """Copy the package into ``where`` in its installed layout (keeps mutants/ if the
     sources are unchanged, so an interrupted run resumes)."""
-    STAGE.mkdir(parents=True, exist_ok=True)
-    pkg = STAGE / "blank_traffic"
+    where.mkdir(parents=True, exist_ok=True)
+    pkg = where / "blank_traffic"
     if pkg.exists():
         shutil.rmtree(pkg)
     ignore = shutil.ignore_patterns("__pycache__", "*.pyc")
     shutil.copytree(ROOT / "blank_traffic", pkg, ignore=ignore)
     for part in ("spec", "impl", "proofs"):
         shutil.copytree(ROOT / part, pkg / part, ignore=ignore)
-    if (STAGE / "tests").exists():
-        shutil.rmtree(STAGE / "tests")
-    shutil.copytree(ROOT / "tests", STAGE / "tests", ignore=ignore)
+    if (where / "tests").exists():
+        shutil.rmtree(where / "tests")
+    shutil.copytree(ROOT / "tests", where / "tests", ignore=ignore)
     # Fewer Hypothesis examples per property (still derandomized): each mutant reruns the
     # tests that reach it, so the default 100 examples would make a run take hours.
-    with open(STAGE / "tests" / "conftest.py", "a", encoding="utf-8") as conftest:
+    with open(where / "tests" / "conftest.py", "a", encoding="utf-8") as conftest:
         conftest.write(
             '\nsettings.register_profile("mutation", parent=settings.get_profile("blank-traffic"),'
             f" max_examples={MAX_EXAMPLES})\n"
@@ -113,7 +115,7 @@ def stage(target: str) -> None:
     # The staged tree has no README.md: collect only the selected test files.
     text = text.replace('testpaths = ["tests", "README.md"]', 'testpaths = ["tests"]')
     text = text.replace(' --doctest-glob=README.md"', '"')
-    (STAGE / "pyproject.toml").write_text(text, encoding="utf-8")
+    (where / "pyproject.toml").write_text(text, encoding="utf-8")
 
 
 def main() -> int:
@@ -128,21 +130,29 @@ def main() -> int:
         help="run only these mutants (names as mutmut prints them, globs allowed), e.g. the "
         "survivors of an earlier run after adding tests",
     )
+    parser.add_argument(
+        "--stage",
+        type=Path,
+        default=STAGE,
+        help="the directory to stage and run in (default build/mutation); one per concurrent "
+        "run, since mutmut keeps its results there",
+    )
     args = parser.parse_args()
-    if args.fresh and (STAGE / "mutants").exists():
-        shutil.rmtree(STAGE / "mutants")
-    stage(args.target)
+    where = args.stage.resolve()
+    if args.fresh and (where / "mutants").exists():
+        shutil.rmtree(where / "mutants")
+    stage(args.target, where)
     mutmut = Path(sys.executable).parent / "mutmut"
     start = time.monotonic()
     run = subprocess.run(
         [str(mutmut), "run", "--max-children", str(args.max_children), *args.mutants],
-        cwd=STAGE,
+        cwd=where,
         check=False,
     )
     elapsed = time.monotonic() - start
     listing = subprocess.run(
         [str(mutmut), "results", "--all", "true"],
-        cwd=STAGE,
+        cwd=where,
         check=False,
         capture_output=True,
         text=True,
@@ -154,7 +164,7 @@ def main() -> int:
         path = "/".join(name.split(".")[:-1]).split("/x_")[0].split("/xǁ")[0]
         if name and any(p.match(path + ".py") or p.match(path + "/") for p in patterns):
             rows.append((name, status))
-    (STAGE / f"results-{args.target}.txt").write_text(
+    (where / f"results-{args.target}.txt").write_text(
         "".join(f"{n}: {s}\n" for n, s in rows), encoding="utf-8"
     )
     counts = Counter(s for _, s in rows)
