@@ -76,7 +76,7 @@ def toml_list(values: list[str]) -> str:
     return "[" + ", ".join(f'"{v}"' for v in values) + "]"
 
 
-def stage(target: str, where: Path) -> None:
+def stage(target: str, where: Path, tests: list[str]) -> None:
     """Copy the package into ``where`` in its installed layout (keeps mutants/ if the
     sources are unchanged, so an interrupted run resumes)."""
     where.mkdir(parents=True, exist_ok=True)
@@ -103,7 +103,7 @@ def stage(target: str, where: Path) -> None:
     text, n = re.subn(r"^only_mutate = \[.*?\]$", only, text, flags=re.M | re.S)
     if n != 1:
         sys.exit("pyproject.toml: [tool.mutmut] needs one only_mutate = [...] line")
-    selection = toml_list(TESTS[target])
+    selection = toml_list(tests)
     text, n = re.subn(
         r"^pytest_add_cli_args_test_selection = \[.*?\]$",
         f"pytest_add_cli_args_test_selection = {selection}",
@@ -137,11 +137,19 @@ def main() -> int:
         help="the directory to stage and run in (default build/mutation); one per concurrent "
         "run, since mutmut keeps its results there",
     )
+    parser.add_argument(
+        "--tests",
+        nargs="+",
+        default=None,
+        help="run the mutants against these test files instead of the target's selection "
+        "(a subset kills fewer: its survivors are only 'not killed by the subset'; use a "
+        "stage of its own, since a new selection resets mutmut's results)",
+    )
     args = parser.parse_args()
     where = args.stage.resolve()
     if args.fresh and (where / "mutants").exists():
         shutil.rmtree(where / "mutants")
-    stage(args.target, where)
+    stage(args.target, where, args.tests or TESTS[args.target])
     mutmut = Path(sys.executable).parent / "mutmut"
     start = time.monotonic()
     run = subprocess.run(
