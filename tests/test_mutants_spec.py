@@ -883,3 +883,92 @@ def test_within_work_cap_at_its_boundary(monkeypatch: pytest.MonkeyPatch) -> Non
         "horizon: J(t) is still alive after 1 steps (spec.MAX_WORK // L) and may live up to "
         "w (m + 1) = 14; pass horizon= to follow it that far"
     )
+
+
+def test_shift_refuses_to_pass_round_the_ring() -> None:
+    from blank_traffic.spec.model import shift
+
+    # 0 . 2 on a ring of 3: the particle at site 2 moves to 4, past site 3 = the particle at
+    # site 0 once round; on the line it simply moves on
+    with pytest.raises(NotAdmissible) as err:
+        shift((F(0), H, F(2)), "ring")
+    assert err.value.site == 2
+    assert str(err.value) == (
+        "site 2: velocity 2 carries the particle to site 4, onto or past the next particle "
+        "(there at site 3); sigma needs an admissible configuration"
+    )
+    assert shift((F(0), H, F(2)), "line") == (F(0), H, H, H, F(2))
+    # onto the next particle is refused as well as past it: 0 . 1 (ring), 1 0 (line)
+    with pytest.raises(NotAdmissible) as err:
+        shift((F(0), H, F(1)), "ring")
+    assert str(err.value) == (
+        "site 2: velocity 1 carries the particle to site 3, onto or past the next particle "
+        "(there at site 3); sigma needs an admissible configuration"
+    )
+    with pytest.raises(NotAdmissible, match="^site 0: velocity 1 carries the particle to site 1,"):
+        shift((F(1), F(0)), "line")
+    # three particles: the wrap pair is checked against the last one, not skipped
+    with pytest.raises(NotAdmissible, match="^site 4: velocity 2 carries .* to site 6,"):
+        shift((F(0), H, F(0), H, F(2)), "ring")
+    # a lone particle never meets itself, whatever its velocity
+    assert shift((F(3), H), "ring") == (H, F(3))
+
+
+def test_entries_messages_and_limits() -> None:
+    from blank_traffic.spec import model
+
+    order = "has no order; pass the velocities as a tuple or list in site order"
+    assert message(lambda: model.entries("01")) == (
+        "x: a configuration is a sequence of velocities; use parse(text, a) for text"
+    )
+    assert message(lambda: model.entries(b"01")) == (
+        "x: a configuration is a sequence of velocities, not bytes"
+    )
+    assert message(lambda: model.entries({0})) == f"x: a set {order}"
+    assert message(lambda: model.entries({0: 1})) == f"x: a dict {order}"
+    assert model.entries(iter([0, -1])) == (0, -1)  # a generator: read up to the size limit
+    # check_admissible's default v is 1
+    with pytest.raises(
+        NotAdmissible, match=r"^site 0: velocity 3/2 is outside \[0, v\] = \[0, 1\]"
+    ):
+        spec.check_admissible((F(3, 2), H, H))
+    # check_memory: max_memory is a whole number >= 1, and 1 byte is a limit
+    assert message(lambda: limits.check_memory(5, "job", max_memory="x")) == (
+        "max_memory must be a whole number >= 1, got 'x'"
+    )
+    assert message(lambda: limits.check_memory(5, "job", max_memory=0)) == (
+        "max_memory must be a whole number >= 1, got 0"
+    )
+    limits.check_memory(1, "job", max_memory=1)
+    assert message(lambda: limits.check_memory(2, "job", max_memory=1)) == (
+        "job would need about 2 B of memory, more than the limit of 1 B; ask for less, or pass "
+        "max_memory= to lift the limit"
+    )
+
+
+def test_entries_size_limit(monkeypatch: pytest.MonkeyPatch) -> None:
+    import itertools
+
+    import numpy as np
+    from blank_traffic.spec import model
+
+    # room for exactly 10 entries: a sized input is judged by its length, an iterator by
+    # reading at most one entry more than fits
+    monkeypatch.setattr(model, "MAX_MEMORY", 10 * model.ENTRY_BYTES)
+    monkeypatch.setattr(limits, "MAX_MEMORY", 10 * model.ENTRY_BYTES)
+    over = "would need about 1.2 KiB of memory, more than the limit of 1.09 KiB; ask for less"
+    assert len(model.entries([0] * 10)) == 10
+    assert model.entries(iter(range(10))) == tuple(range(10))
+    assert message(lambda: model.entries([0] * 11)).startswith(
+        f"x: a configuration of 11 sites {over}"
+    )
+    assert message(lambda: model.entries(iter([0] * 11))).startswith(
+        f"x: a configuration of over 10 sites {over}"
+    )
+    # an endless iterator is refused after reading 11 entries, not read to its end
+    assert message(lambda: model.entries(itertools.repeat(0))).startswith(
+        f"x: a configuration of over 10 sites {over}"
+    )
+    assert message(lambda: model.entries(np.array(5))).startswith(
+        "x: expected a sequence of velocities, got array(5) ("
+    )
