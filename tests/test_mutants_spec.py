@@ -972,3 +972,29 @@ def test_entries_size_limit(monkeypatch: pytest.MonkeyPatch) -> None:
     assert message(lambda: model.entries(np.array(5))).startswith(
         "x: expected a sequence of velocities, got array(5) ("
     )
+
+
+def test_exact_numbers_and_their_refusals() -> None:
+    import numbers
+
+    class Half:
+        """A Rational that is not a Fraction: read by its numerator and denominator."""
+
+        numerator, denominator = 1, 2
+
+    numbers.Rational.register(Half)
+    assert spec.to_fraction(Half(), "x") == F(1, 2)
+    assert message(lambda: spec.to_fraction(float("inf"), "x")) == "x: inf is not a finite number"
+    assert message(lambda: spec.to_fraction(float("-inf"), "x")) == "x: -inf is not a finite number"
+    assert message(lambda: spec.to_fraction(float("nan"), "x")) == "x: nan is not a finite number"
+    # a float is taken exactly up to denominator MAX_FLOAT_DENOMINATOR = 1024
+    assert spec.to_fraction(1 / 1024, "x") == F(1, 1024)
+    # the hint is the nearest fraction with denominator <= 1000 (1/1001 would be exact)
+    assert message(lambda: spec.to_fraction(1 / 1001, "x")) == (
+        "x: the float 0.000999000999000999 is not exactly a fraction with a small denominator; "
+        "pass the string '1/1000' instead"
+    )
+    assert message(lambda: spec.to_fraction([1], "x")) == (
+        "x: expected a number or a string such as '1/3', got [1]"
+    )
+    assert message(lambda: spec.positive("x", "a")) == bad("x", "a", spec.to_fraction)
