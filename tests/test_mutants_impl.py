@@ -3,8 +3,12 @@
 A fast, deterministic differential test of impl against the spec (the oracle) on a fixed
 table of small admissible configurations (seeded, no Hypothesis, so every mutant sees
 the same inputs), plus the engine's own contracts (units, the cycle, the batch) and its
-exact error messages (docs/DESIGN.md, Errors).  ``make mutation TARGET=impl`` runs this
-module with tests/test_impl_errors.py: each mutant reruns it in seconds.
+exact error messages (docs/DESIGN.md, Errors).  Limits and chunk sizes that bind only on
+huge inputs (MAX_WORK, QUICK_WORK, CHUNK_WORK) are checked with the module constant
+monkeypatched small, and kernel calls are watched through a wrapped ``kernels``; the
+period search's checkpoint is checked on orbits worked out by hand.
+``make mutation TARGET=impl`` runs this module with tests/test_impl_errors.py: each mutant
+reruns it in seconds.
 """
 
 from __future__ import annotations
@@ -959,3 +963,259 @@ def test_api_default_v_is_one() -> None:
     assert impl.run(x, 1, steps=3) == spec.orbit(x, 1, 1, 3)[-1]
     assert impl.step((F(1), H, H, H, H), 1) == (H, F(1), H, H, H)
     assert impl.state(x, 1).units.vq == 1
+
+
+def test_run_work_limit_messages() -> None:
+    """A run costs steps x (N + STEP_COST) particle updates (STEP_COST = 64; B L + 64 a
+    step for a batch), refused above max_work (default impl MAX_WORK = 10^11) before the
+    first step, in the words of spec.limits.check_work."""
+    x = (F(0), H)
+    # one particle: 2 steps cost 2 (1 + 64) = 130 updates
+    refused = (
+        "run: 2 steps would take about 130 particle updates, more than the limit of 129 "
+        "(max_work); ask for less, or pass max_work= to lift the limit"
+    )
+    assert message_of(lambda: impl.run(x, 1, steps=2, max_work=129)) == refused
+    assert impl.run(x, 1, steps=2, max_work=130) == spec.orbit(x, 1, 1, 2)[-1]
+    ring = impl.Ring.from_config(x, 1)
+    assert message_of(lambda: ring.run(2, max_work=129)) == refused
+    assert ring.time == 0
+    # the default: 10^10 steps of one particle cost 6.5 10^11 > 10^11
+    assert message_of(lambda: ring.run(10**10)) == (
+        "run: 1e+10 steps would take about 6.5e+11 particle updates, more than the limit of "
+        "1e+11 (impl MAX_WORK); ask for less, or pass max_work= to lift the limit"
+    )
+    # a batch of B L = 2 entries: 3 steps cost 3 (2 + 64) = 198
+    batch = np.array([[0, -1]])
+    assert message_of(lambda: impl.batch_run(batch, 1, 2, 2, 3, max_work=197)) == (
+        "batch_run: 3 steps would take about 198 particle updates, more than the limit of 197 "
+        "(max_work); ask for less, or pass max_work= to lift the limit"
+    )
+    out = impl.batch_run(batch, 1, 2, 2, 3, max_work=198)
+    assert impl.from_batch(out, 2) == [spec.orbit(x, "1/2", 1, 3)[-1]]
+
+
+def test_units_check_their_own_parameters() -> None:
+    """Units built directly (not through make_units) refuse with the same messages."""
+    for args, name in (((0, 1, 1), "p"), ((1, 0, 1), "q"), ((1, 1, 0), "vq")):
+        assert message_of(lambda args=args: Units(*args)) == (
+            f"{name} must be a whole number >= 1, got 0"
+        )
+    assert message_of(lambda: Units(1, 2**63, 1)) == (
+        f"q (the common denominator of a, v and the velocities) = {2**63} exceeds the int64 "
+        "limit 2^63 - 1; use a, v and velocities with smaller denominators"
+    )
+
+
+def test_rest_steps_round_up() -> None:
+    # a = 2/3, v = 3/2 (ceil(9/4) = 3, not 9/4): at rest the particle has 2/3, then 4/3,
+    # then 3/2 = v (capped) after 3 steps; the spec's orbit says the same
+    x = (F(0), H, H, H)
+    ring = impl.Ring.from_config(x, "2/3", "3/2")
+    assert ring.rest_steps() == 3 and type(ring.rest_steps()) is int
+    tops = [max(y) for y in spec.orbit(x, "2/3", "3/2", 3)]
+    assert tops == [0, F(2, 3), F(4, 3), F(3, 2)]
+
+
+def test_search_cap_checks_max_steps_itself() -> None:
+    ring = impl.Ring.from_config((F(0), H), 1)
+    for bad in (0, -1):
+        assert message_of(lambda bad=bad: ring._search_cap(bad)) == (
+            f"max_steps must be a whole number >= 1, got {bad}"
+        )
+    assert ring._search_cap(1) == 1
+
+
+def test_quick_search_and_its_message() -> None:
+    """a = 10^-6 (q = 10^6): ceil(v/a) = 10^6 steps from rest exceed the numpy default cap
+    10^11 // (1 + 10^5) = 999990, so the default search stops after QUICK_WORK // (1 + 10^5)
+    = 5 10^7 // 100001 = 499 steps and says why (velocities k 10^-6 never repeat that
+    soon); a max_steps given is the cap, with no such explanation."""
+    ring = impl.Ring.from_arrays([0], [0], 4, F(1, 10**6), 1, backend="numpy")
+    assert message_of(ring.time_average_velocity) == (
+        "max_steps: the orbit did not repeat within 499 steps (default impl MAX_WORK // "
+        "(N + 100000) = 999990); at a = 1/1000000 a particle needs ceil(v/a) = 1e+06 steps "
+        "to reach v from rest, more than the default cap; pass a larger max_steps"
+    )
+    assert message_of(lambda: ring.cycle(max_steps=5)) == (
+        "max_steps: the orbit did not repeat within 5 steps (default impl MAX_WORK // "
+        "(N + 100000) = 999990); pass a larger max_steps"
+    )
+    assert ring.time == 0 and ring.to_config() == (F(0), H, H, H)
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_quick_search_starts_beyond_the_default_cap(
+    backend: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """MAX_WORK set to 10 steps of one particle and QUICK_WORK to 3: a = 1/10 (ceil(v/a) =
+    10, not beyond the cap) keeps the default cap, a = 1/11 gets the quick one.  From rest a
+    particle reaches velocity 1 after 1/a steps (the transient), then moves a site a step
+    (period 1, shift 1, D = 1); Brent's search sees that only with its hare at step 16
+    (tortoise 15; the one at step 7 was not periodic), checkpoint b = 7."""
+    import sys
+
+    module = sys.modules["blank_traffic.impl.state"]
+    cost = 1 + (10**5 if backend == "numpy" else 64)  # a step of one particle
+    monkeypatch.setattr(module, "MAX_WORK", 10 * cost)
+    monkeypatch.setattr(module, "QUICK_WORK", 3 * cost)
+    at_cap = impl.Ring.from_arrays([0], [0], 20, "1/10", backend=backend)
+    assert at_cap.default_steps() == 10 and at_cap._search_cap(None) == 10
+    assert message_of(at_cap.time_average_velocity) == (
+        "max_steps: the orbit did not repeat within 10 steps (default impl MAX_WORK // "
+        f"(N + {cost - 1}) = 10); pass a larger max_steps"
+    )
+    beyond = impl.Ring.from_arrays([0], [0], 20, "1/11", backend=backend)
+    assert beyond._search_cap(None) == 3
+    assert message_of(beyond.time_average_velocity) == (
+        "max_steps: the orbit did not repeat within 3 steps (default impl MAX_WORK // "
+        f"(N + {cost - 1}) = 10); at a = 1/11 a particle needs ceil(v/a) = 11 steps to "
+        "reach v from rest, more than the default cap; pass a larger max_steps"
+    )
+    # a max_steps beyond the default cap is the cap of the transient's search too: 11 - 7
+    # steps from the checkpoint, more than the quick cap 3 less the period
+    assert beyond.cycle(max_steps=100) == (11, 1, 1, 1, 1)
+    assert beyond.time_average_velocity(max_steps=16) == 1
+    # the quick search takes one step at least
+    monkeypatch.setattr(module, "QUICK_WORK", 1)
+    assert beyond._search_cap(None) == 1
+
+
+def kernel_period(ring: impl.Ring, max_steps: int) -> tuple[tuple[int, ...], list, list]:
+    """The kernel's (p, D, s, b) for ``ring`` and its checkpoint arrays (-7 if unwritten)."""
+    u = ring.units
+    m, k = u.magic()
+    low_pos, low_vel = np.full_like(ring.positions, -7), np.full_like(ring.positions, -7)
+    found = ring.kernels.ring_period(
+        ring.positions,
+        ring.velocities,
+        ring.length,
+        u.p,
+        u.q,
+        u.vq,
+        m,
+        k,
+        max_steps,
+        low_pos,
+        low_vel,
+    )
+    return tuple(int(c) for c in found), low_pos.tolist(), low_vel.tolist()
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_ring_period_checkpoint_by_hand(backend: str) -> None:
+    """(H, 0, 1/6) at a = 1/2, v = 1 (q = 6) by hand: T x = (H, 0, 2/3), T^2 x = (H, 0, 1),
+    T^3 x = (0, 1/2, H), T^4 x = (0, 1, H) = T^2 x shifted 2 sites, one particle moving one
+    site over the two steps: transient 2, period 2, D = 1.  Brent's tortoise sits at steps
+    0, 1, 3; the hare matches at step 5 (T^5 x = T^3 x shifted 2), lam = 2 in the window of
+    power 4.  2 <= 4 / 2 fits the window before, whose tortoise T^1 x was therefore not
+    periodic: b = 1, T^1 x (sites 1, 2, velocities 0, 4/6) in the checkpoint.  Within 4
+    steps there is no match: (-1, 0, 0, 0)."""
+    ring = impl.Ring.from_config((H, F(0), F(1, 6)), "1/2", backend=backend)
+    assert kernel_period(ring, 5) == ((2, 1, 2, 1), [1, 2], [0, 4])
+    assert kernel_period(ring, 4)[0] == (-1, 0, 0, 0)
+    assert ring.cycle() == (2, 2, 2, 1, 2)
+    assert ring.positions.tolist() == [1, 2] and ring.velocities.tolist() == [0, 1]
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_a_period_two_from_the_start(backend: str) -> None:
+    """(H, 0, 1/2) at a = 1/2 by hand: T x = (H, 0, 1), T^2 x = (0, 1/2, H) = x shifted 2
+    sites, one particle moving one site: transient 0, period 2, D = 1, velocity 1/4.
+    Brent's hare matches at step 3 (T^3 x = T^1 x shifted 2; tortoise at step 1): 3 steps
+    suffice, 2 do not; p = 2 does not fit the window before (2 > 2 / 2), so b = 0."""
+    x = (H, F(0), F(1, 2))
+    ring = impl.Ring.from_config(x, "1/2", backend=backend)
+    assert spec.time_average_velocity(x, "1/2") == F(1, 4)
+    assert ring.cycle() == (0, 2, 2, 1, 2)
+    assert ring.time_average_velocity(max_steps=3) == F(1, 4)
+    with pytest.raises(ModelError, match="^max_steps: the orbit did not repeat within 2 steps"):
+        ring.time_average_velocity(max_steps=2)
+    assert kernel_period(ring, 3) == ((2, 1, 2, 0), [-7, -7], [-7, -7])
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_cycle_and_to_regime_after_a_run(backend: str) -> None:
+    # 0...0... at a = 1/3: velocity 1 after 3 steps (test_cycle_by_hand); after one step
+    # the transient left is 2
+    x = spec.parse("0...0...", "1/3")
+    ring = impl.Ring.from_config(x, "1/3", backend=backend).run(1)
+    assert ring.cycle() == (2, 1, 1, 2, 2) and ring.time == 1
+    assert ring.to_regime() == (2, 1, 1, 2, 2)
+    assert ring.time == 3 and ring.to_config() == spec.orbit(x, "1/3", 1, 3)[-1]
+    # to_regime keeps its max_steps: at a = 1/7 from rest the hare first matches at step 8
+    slow = impl.Ring.from_arrays([0], [0], 1000, "1/7", 1, backend=backend)
+    with pytest.raises(ModelError, match="^max_steps: the orbit did not repeat within 5 steps"):
+        slow.to_regime(max_steps=5)
+    assert slow.time == 0 and slow.velocities.tolist() == [0]
+    assert slow.to_regime(max_steps=9) == (7, 1, 1, 1, 1) and slow.time == 7
+
+
+def test_an_interrupted_run_keeps_the_chunks_done(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Ctrl-C in the second kernel call: the state, time and records are those after the
+    first chunk, CHUNK_WORK // N steps (at least one; N = 0 counts as 1)."""
+    import dataclasses
+    import sys
+
+    module = sys.modules["blank_traffic.impl.state"]
+    real = module.kernels
+    calls: list[int] = []
+
+    def interrupted(backend: str = "auto"):
+        chosen = real(backend)
+
+        def run(*args):
+            calls.append(args[9])
+            if len(calls) == 2:
+                raise KeyboardInterrupt
+            chosen.run(*args)
+
+        return dataclasses.replace(chosen, run=run)
+
+    monkeypatch.setattr(module, "kernels", interrupted)
+    cases = [
+        (spec.parse("0.0...", "1/2"), 1, 1),  # 1 // 2 = 0: one step a call
+        ((F(0), H, H, H, H, H), 3, 3),  # 3 // 1
+        ((H, H, H), 3, 3),  # no particles: 3 // max(1, 0)
+    ]
+    for backend in BACKENDS:
+        for x, work, chunk in cases:
+            monkeypatch.setattr(module, "CHUNK_WORK", work)
+            calls.clear()
+            ring = impl.Ring.from_config(x, "1/2", backend=backend)
+            with pytest.raises(KeyboardInterrupt):
+                ring.run(10, record=True)
+            assert calls == [chunk, chunk] and ring.time == chunk
+            orbit = spec.orbit(x, "1/2", 1, chunk)
+            assert ring.to_config() == orbit[-1]
+            assert ring.jams_per_step.tolist() == [len(spec.jams(y)) for y in orbit[1:]]
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_batch_chunks_are_whole_steps(backend: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    """batch_run calls its kernel with CHUNK_WORK // (B L) steps (at least one, an int)."""
+    import dataclasses
+
+    from blank_traffic.impl import batch
+
+    real = batch.kernels
+    calls: list[int] = []
+
+    def counting(backend: str = "auto"):
+        chosen = real(backend)
+
+        def run(*args):
+            calls.append(args[6])
+            chosen.batch_run(*args)
+
+        return dataclasses.replace(chosen, batch_run=run)
+
+    monkeypatch.setattr(batch, "kernels", counting)
+    x = spec.parse("1.0.", "1/2")  # B L = 4 entries
+    array, u = impl.to_batch([x], "1/2")
+    for work, steps, expected in ((1, 3, [1, 1, 1]), (10, 5, [2, 2, 1])):  # 1 // 4, 10 // 4
+        monkeypatch.setattr(batch, "CHUNK_WORK", work)
+        calls.clear()
+        out = impl.batch_run(array, u.p, u.q, u.vq, steps, backend=backend)
+        assert calls == expected and all(type(c) is int for c in calls)
+        assert impl.from_batch(out, u.q) == [spec.orbit(x, "1/2", 1, steps)[-1]]
