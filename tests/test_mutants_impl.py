@@ -1219,3 +1219,18 @@ def test_batch_chunks_are_whole_steps(backend: str, monkeypatch: pytest.MonkeyPa
         out = impl.batch_run(array, u.p, u.q, u.vq, steps, backend=backend)
         assert calls == expected and all(type(c) is int for c in calls)
         assert impl.from_batch(out, u.q) == [spec.orbit(x, "1/2", 1, steps)[-1]]
+
+
+def test_run_default_and_empty_window() -> None:
+    from blank_traffic.impl.state import Line, Ring
+
+    # run() without steps applies T once, as spec.step does
+    x = (HOLE, F(1), HOLE, F(0))
+    ring = Ring.from_arrays([1, 3], [1, 0], 4, "1/2")
+    assert ring.run().time == 1
+    assert ring.to_config() == spec.step(x, "1/2")
+    # a window of no sites is a configuration (the spec's ()), a length below 0 is not
+    assert Line.from_arrays([], [], 0, "1/2").to_config() == ()
+    assert spec.step((), "1/2", boundary="line") == ()
+    with pytest.raises(ModelError, match=r"^length must be a whole number >= 0, got -1$"):
+        Ring.from_arrays([], [], -1, "1/2")
