@@ -1234,3 +1234,16 @@ def test_run_default_and_empty_window() -> None:
     assert spec.step((), "1/2", boundary="line") == ()
     with pytest.raises(ModelError, match=r"^length must be a whole number >= 0, got -1$"):
         Ring.from_arrays([], [], -1, "1/2")
+
+
+@pytest.mark.parametrize("backend", ["numpy", "numba"])
+def test_same_velocities_other_gaps_are_other_states(backend: str) -> None:
+    # . 0 . 1 at a = v = 1: T x = 0 1 . . has the same velocities (0, 1) read from the
+    # first particle, with gaps (1, 3) instead of (2, 2); the orbit's regime starts at
+    # T^2 x = 1 . 1 ., and T^3 x is it shifted by one site (the spec's orbit, below)
+    x = spec.parse(".0.1", 1)
+    orbit = spec.orbit(x, 1, 1, steps=3)
+    assert orbit[1] == spec.parse("01..", 1)
+    assert orbit[1] not in {orbit[0][k:] + orbit[0][:k] for k in range(4)}
+    assert orbit[3] == orbit[2][-1:] + orbit[2][:-1]
+    assert tuple(impl.Ring.from_config(x, 1, 1, backend=backend).cycle()) == (2, 1, 1, 2, 2)
