@@ -14,7 +14,7 @@ The mutmut settings are [tool.mutmut] in pyproject.toml (paths relative to the s
 tree); ``TARGET`` narrows ``only_mutate`` to one part.
 
     python tools/mutation.py spec|impl|proofs|all [--max-children N] [--mutants NAME ...]
-                             [--stage DIR]
+                             [--stage DIR] [--tests FILE ...]
 
 Writes results-TARGET.txt in the stage directory (build/mutation unless --stage: one
 directory per concurrent run) with every mutant and its status, and prints the counts,
