@@ -637,7 +637,7 @@ def test_records_accumulate_over_runs() -> None:
     ring = impl.Ring.from_config(x, "1/2")
     ring.run(2, record=True).run(3).run(1, record=True)
     orbit = spec.orbit(x, "1/2", 1, 6)
-    assert ring.jams_per_step.tolist() == [len(spec.jams(orbit[t])) for t in (1, 2, 6)]
+    assert ring.jams_per_step.tolist() == [len(spec.jams(orbit[t], "ring")) for t in (1, 2, 6)]
     assert ring.space_average_velocity_per_step() == [
         spec.space_average_velocity(orbit[t]) for t in (1, 2, 6)
     ]
@@ -1188,7 +1188,7 @@ def test_an_interrupted_run_keeps_the_chunks_done(monkeypatch: pytest.MonkeyPatc
             assert calls == [chunk, chunk] and ring.time == chunk
             orbit = spec.orbit(x, "1/2", 1, chunk)
             assert ring.to_config() == orbit[-1]
-            assert ring.jams_per_step.tolist() == [len(spec.jams(y)) for y in orbit[1:]]
+            assert ring.jams_per_step.tolist() == [len(spec.jams(y, "ring")) for y in orbit[1:]]
 
 
 @pytest.mark.parametrize("backend", BACKENDS)

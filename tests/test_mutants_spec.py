@@ -7,6 +7,7 @@ theorem), never the function under test read back.
 
 from __future__ import annotations
 
+import importlib
 from fractions import Fraction as F
 from pathlib import Path
 
@@ -18,6 +19,7 @@ from blank_traffic.spec.params import whole
 from blank_traffic import spec
 
 H = HOLE
+JAMS = importlib.import_module("blank_traffic.spec.jams")  # spec.jams is the function
 X = parse("01..1.0.", "1/2")  # (0, 1, -1, -1, 1, -1, 0, -1): a ring of 8 sites
 
 
@@ -773,9 +775,6 @@ def test_shown() -> None:
 
 
 def test_n_particles_and_basin_by_dynamics_by_hand(monkeypatch: pytest.MonkeyPatch) -> None:
-    import importlib
-
-    jams = importlib.import_module("blank_traffic.spec.jams")  # spec.jams is the function
     assert spec.n_particles(X, 0, 3) == 2
     assert spec.n_particles(X, 2, 7) == 2
     # a....00, a = 1/2: the particle at 0 reaches v = 1 and stays behind the jam when v = 1;
@@ -783,7 +782,7 @@ def test_n_particles_and_basin_by_dynamics_by_hand(monkeypatch: pytest.MonkeyPat
     x = parse("a....00", "1/2")
     assert spec.basin_by_dynamics(x, 5, 6, "1/2") == (5, 6)
     assert spec.basin_by_dynamics(x, 5, 6, "1/2", 2) == (0, 5, 6)
-    monkeypatch.setattr(jams, "MAX_WORK", 7)  # cap 7 // 7 = 1 step
+    monkeypatch.setattr(JAMS, "MAX_WORK", 7)  # cap 7 // 7 = 1 step
     assert message(lambda: spec.basin_by_dynamics(x, 5, 6, "1/2")) == (
         "horizon: J(t) is still alive after 1 steps (spec.MAX_WORK // L) and may live up to "
         "w (m + 1) = 14; pass horizon= to follow it that far"
@@ -862,23 +861,20 @@ def test_jam_history_stops_at_the_horizon() -> None:
 
 
 def test_within_work_cap_at_its_boundary(monkeypatch: pytest.MonkeyPatch) -> None:
-    import importlib
-
-    jams = importlib.import_module("blank_traffic.spec.jams")
     # one particle at rest on one site, a = 1/4: J(t) is the particle while its velocity
     # 0, 1/4, 1/2, 3/4 is below 1, so the history is t = 0..3 and tau = 4 = w (m + 1)
     x = (F(0),)
     assert spec.lifetime(x, 0, 0, "1/4") == 4
-    monkeypatch.setattr(jams, "MAX_WORK", 3)  # cap 3 // 1 = 3: t = 3 is still allowed
+    monkeypatch.setattr(JAMS, "MAX_WORK", 3)  # cap 3 // 1 = 3: t = 3 is still allowed
     assert spec.lifetime(x, 0, 0, "1/4") == 4
-    monkeypatch.setattr(jams, "MAX_WORK", 2)  # cap 2 // 1 = 2: refused at t = 3
+    monkeypatch.setattr(JAMS, "MAX_WORK", 2)  # cap 2 // 1 = 2: refused at t = 3
     assert message(lambda: spec.lifetime(x, 0, 0, "1/4")) == (
         "horizon: J(t) is still alive after 2 steps (spec.MAX_WORK // L) and may live up to "
         "w (m + 1) = 4; pass horizon= to follow it that far"
     )
     assert spec.lifetime(x, 0, 0, "1/4", horizon=4) == 4  # an explicit horizon is not capped
     # a....00, a = 1/2, L = 7: cap 7 // 7 = 1 step, and the message names the bound 14
-    monkeypatch.setattr(jams, "MAX_WORK", 7)
+    monkeypatch.setattr(JAMS, "MAX_WORK", 7)
     assert message(lambda: spec.lifetime(parse("a....00", "1/2"), 5, 6, "1/2")) == (
         "horizon: J(t) is still alive after 1 steps (spec.MAX_WORK // L) and may live up to "
         "w (m + 1) = 14; pass horizon= to follow it that far"
