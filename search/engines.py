@@ -242,10 +242,18 @@ def search_random(
     examples: int = RANDOM_EXAMPLES,
     seed: int = RANDOM_SEED,
 ) -> Result:
-    """Hypothesis ``find``: the first failing instance, shrunk; seeded, no example database."""
+    """Hypothesis ``find``: the first failing instance, then ``shrink``; seeded, no example
+    database.
+
+    Only Hypothesis's generate phase runs, and it stops at the first failure
+    (``report_multiple_bugs=False``): its shrink phase ends at a wall-time deadline and, with
+    several bugs reported, generation goes on for a time that depends on the clock, so the
+    counts and counterexamples would depend on the machine's load.  Generation itself counts
+    examples, and ``shrink`` is deterministic, so the result depends only on the seed.
+    """
     import random as stdlib_random
 
-    from hypothesis import HealthCheck, find, settings
+    from hypothesis import HealthCheck, Phase, find, settings
     from hypothesis.errors import NoSuchExample, Unsatisfiable
 
     start = time.monotonic()
@@ -266,6 +274,8 @@ def search_random(
         database=None,
         deadline=None,
         suppress_health_check=list(HealthCheck),
+        phases=(Phase.generate,),
+        report_multiple_bugs=False,
     )
     try:
         found = find(
