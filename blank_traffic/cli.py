@@ -19,7 +19,15 @@ from typing import IO, Any
 
 from blank_traffic import __version__, diagram
 from blank_traffic.experiments.cli import register_atlas, register_fd, register_hysteresis
-from blank_traffic.output import PAPER, atomic_path, check_writable, provenance, set_command
+from blank_traffic.output import (
+    PAPER,
+    atomic_path,
+    claims_stdout,
+    provenance,
+    reserve_stdout,
+    set_command,
+)
+from blank_traffic.output import check_outputs as check_files
 from blank_traffic.progress import Progress
 from blank_traffic.proofs.cli import register as register_prove
 from blank_traffic.reference.cli import register_conformance, register_vectors
@@ -251,11 +259,11 @@ def joined_lines(text: str) -> str:
 
 def check_outputs(args: argparse.Namespace) -> None:
     """Every path the command will write, and what drawing needs, checked before any work."""
-    for option, path in (("--json", args.json), ("--png", args.png), ("--svg", args.svg)):
+    outputs = [("--json", args.json), ("--png", args.png), ("--svg", args.svg)]
+    check_files(outputs, {"--png": ["png"], "--svg": ["svg"]})  # docs/DESIGN.md, Outputs
+    for option, path in outputs[1:]:
         if path is not None:
-            check_writable(path, option)
-            if option != "--json":
-                plotter(option)
+            plotter(option)
 
 
 def plotter(option: str) -> Any:
@@ -829,7 +837,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     set_command(arguments)
     try:
         args = build_parser().parse_args(arguments)
-        return int(args.run(args))
+        with reserve_stdout(claims_stdout(args)):  # --json -: the prints go to stderr
+            return int(args.run(args))
     except SystemExit as done:  # --help, --version, and argparse's one-line errors
         return done.code if isinstance(done.code, int) else (0 if done.code is None else 2)
     except ModelError as err:
