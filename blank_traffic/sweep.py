@@ -10,6 +10,8 @@ result is taken from the one future of its job, so nothing is lost or counted tw
 
 from __future__ import annotations
 
+import re
+import socket
 from collections.abc import Callable, Sequence
 from typing import Any, TypeVar
 
@@ -21,15 +23,49 @@ J = TypeVar("J")
 R = TypeVar("R")
 
 
-def check_scheduler(scheduler: object) -> str | None:
-    """A scheduler address such as ``tcp://127.0.0.1:8786``, or None for in-process."""
+#: Seconds to wait for the scheduler to answer before the sweep is refused.
+CONNECT_TIMEOUT = 10
+_ADDRESS = re.compile(r"(?P<scheme>[A-Za-z][A-Za-z0-9+.-]*)://(?P<rest>.*)", re.ASCII)
+_HOST_PORT = re.compile(
+    r"(?P<host>\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9._-]+):(?P<port>[0-9]{1,5})", re.ASCII
+)
+
+
+def parse_scheduler(scheduler: object) -> tuple[str, int] | None:
+    """The (host, port) of a scheduler address tcp://HOST:PORT, or None for in-process;
+    anything else is refused in one line (the other transports of Dask, tls, ucx,
+    inproc, ws, need a security or transport configuration the sweep does not pass)."""
     if scheduler is None:
         return None
-    if not isinstance(scheduler, str) or "://" not in scheduler or scheduler.endswith("://"):
+    example = "tcp://127.0.0.1:8786"
+    if not isinstance(scheduler, str):
+        raise ModelError(f"--scheduler: expected an address such as {example}, got {scheduler!r}")
+    found = _ADDRESS.fullmatch(scheduler.strip())
+    if found is None:
+        raise ModelError(f"--scheduler {scheduler[:60]!r}: expected an address such as {example}")
+    if found["scheme"] != "tcp":
         raise ModelError(
-            f"--scheduler: expected an address such as tcp://127.0.0.1:8786, got {scheduler!r}"
+            f"--scheduler {scheduler[:60]}: the transport {found['scheme']!r} is not "
+            f"supported; give the scheduler's tcp address, such as {example}"
         )
-    return scheduler
+    hostport = _HOST_PORT.fullmatch(found["rest"])
+    if hostport is None:
+        raise ModelError(
+            f"--scheduler {scheduler[:60]}: expected tcp://HOST:PORT with a port number, "
+            f"such as {example}"
+        )
+    port = int(hostport["port"])
+    if not 1 <= port <= 65535:
+        raise ModelError(f"--scheduler {scheduler[:60]}: the port must be 1 to 65535, got {port}")
+    return hostport["host"].strip("[]"), port
+
+
+def check_scheduler(scheduler: object) -> str | None:
+    """A scheduler address such as ``tcp://127.0.0.1:8786`` (checked), or None."""
+    if parse_scheduler(scheduler) is None:
+        return None
+    assert isinstance(scheduler, str)
+    return scheduler.strip()
 
 
 def sweep(
@@ -52,11 +88,27 @@ def sweep(
     return _on_cluster(fn, jobs, address, label)
 
 
+def _reachable(address: str) -> None:
+    """Refuse at once a scheduler nobody listens at (Dask's own client retries for its
+    whole timeout and longer)."""
+    where = parse_scheduler(address)
+    assert where is not None
+    try:
+        with socket.create_connection(where, timeout=CONNECT_TIMEOUT):
+            pass
+    except OSError as err:
+        raise ModelError(
+            f"--scheduler {address}: cannot connect ({err.strerror or err}); start the "
+            "scheduler (dask scheduler) or check the address"
+        ) from None
+
+
 def _on_cluster(fn: Callable[[J], R], jobs: list[J], address: str, label: str) -> list[R]:
     distributed: Any = require("distributed", "--scheduler")
+    _reachable(address)
     try:
-        client = distributed.Client(address, timeout="10s")
-    except (OSError, TimeoutError) as err:
+        client = distributed.Client(address, timeout=f"{CONNECT_TIMEOUT}s")
+    except (OSError, TimeoutError, ValueError) as err:
         raise ModelError(f"--scheduler {address}: cannot connect ({err})") from None
     try:
         futures = client.map(fn, jobs, pure=False)

@@ -7,12 +7,9 @@ engine, matplotlib and Dask are imported when a command needs them.
 from __future__ import annotations
 
 import argparse
-import sys
 from typing import Any
 
 from blank_traffic.spec import ModelError
-
-PICTURES_HINT = "pictures need matplotlib: pip install 'blank-traffic[plot]'"
 
 #: Default of --max-work: estimated site-steps (sites x steps, summed over the rings) an
 #: experiment may take before it is refused unstarted (minutes compiled).
@@ -20,51 +17,80 @@ MAX_WORK = 10**12
 
 
 def add_outputs(parser: argparse.ArgumentParser, name: str) -> None:
-    parser.add_argument("--png", metavar="FILE", help="write the picture as PNG")
-    parser.add_argument("--svg", metavar="FILE", help="write the picture as SVG")
-    parser.add_argument("--json", metavar="FILE", help="write the exact data as JSON")
+    parser.add_argument(
+        "--png", metavar="FILE", help="write the picture as PNG (FILE ends in .png)"
+    )
+    parser.add_argument(
+        "--svg", metavar="FILE", help="write the picture as SVG (FILE ends in .svg)"
+    )
+    parser.add_argument(
+        "--json",
+        metavar="FILE",
+        help="write the exact data as JSON ('-' or /dev/stdout: to stdout, the summary to "
+        "stderr); with --from, a copy of the file read, once it is checked",
+    )
     parser.add_argument(
         "--from",
         dest="source",
         metavar="FILE",
-        help=f"redraw from a JSON file of 'blank-traffic {name} --json' without rerunning",
+        help=f"redraw from a JSON file of 'blank-traffic {name} --json' without rerunning "
+        "(checked against its schema first; no run parameters beside it)",
     )
     parser.add_argument(
         "--scheduler",
         metavar="ADDRESS",
-        help="run the sweep on the Dask cluster at ADDRESS (e.g. tcp://127.0.0.1:8786)",
+        help="run the sweep on the Dask cluster at ADDRESS, tcp://HOST:PORT (e.g. "
+        "tcp://127.0.0.1:8786)",
     )
 
 
-def check_outputs(args: argparse.Namespace) -> None:
-    from blank_traffic.output import check_writable
+def check_outputs(args: argparse.Namespace, name: str) -> None:
+    """Every output before any work (docs/DESIGN.md, Outputs): writable, pictures named
+    with their suffix and drawable (matplotlib installed), no two on one path; the
+    scheduler's address well formed."""
+    from blank_traffic.output import check_outputs as check_files
 
-    for option in ("png", "svg", "json"):
-        path = getattr(args, option)
-        if path is not None:
-            check_writable(path, f"--{option}")
+    outputs = [("--json", args.json), ("--png", args.png), ("--svg", args.svg)]
+    if args.source is not None:
+        outputs.insert(0, ("--from", args.source))  # never overwrite the file being read
+    check_files(outputs, {"--png": ["png"], "--svg": ["svg"]})
+    if args.png is not None or args.svg is not None:
+        from blank_traffic.extras import require
+
+        require("matplotlib", f"{name} {'--png' if args.png else '--svg'}")
     if args.scheduler is not None:
         from blank_traffic.sweep import check_scheduler
 
         check_scheduler(args.scheduler)
 
 
+def resolve(args: argparse.Namespace, defaults: dict[str, Any]) -> None:
+    """The run parameters: refused beside --from (they would be ignored), else each given
+    value or its default."""
+    given = [k for k in defaults if getattr(args, k) is not None]
+    if args.source is not None:
+        extra = given + [k for k in ("scheduler",) if getattr(args, k) is not None]
+        if extra:
+            options = ", ".join("--" + k.replace("_", "-") for k in extra)
+            raise ModelError(
+                f"--from {args.source} redraws a saved run; {options} would be ignored: "
+                "drop them, or drop --from to run again"
+            )
+        return
+    for key, value in defaults.items():
+        if getattr(args, key) is None:
+            setattr(args, key, value)
+
+
 def write_outputs(args: argparse.Namespace, data: dict[str, Any], draw: Any) -> None:
-    """The JSON, then the pictures (or one line saying how to get them)."""
+    """The JSON (with --from: the checked copy), then the pictures."""
     from blank_traffic.output import write_json
 
-    if args.json is not None and args.source is None:
+    if args.json is not None:
         write_json(args.json, data)
-    pictures = [p for p in (args.png, args.svg) if p is not None]
-    if not pictures:
-        return
-    try:
-        import matplotlib  # noqa: F401
-    except ImportError:
-        print(f"blank-traffic: {PICTURES_HINT}", file=sys.stderr)
-        return
-    for path in pictures:
-        draw(data, path)
+    for path in (args.png, args.svg):
+        if path is not None:
+            draw(data, path)
 
 
 def count(name: str, least: int = 1) -> Any:
@@ -86,7 +112,7 @@ def add_work_limit(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--max-work",
         type=count("--max-work"),
-        default=MAX_WORK,
+        default=None,
         metavar="N",
         help="refuse, before it starts, a run estimated at more than N site-steps: each ring "
         "of L sites counted as L (L + ceil(v/a)) site-steps, its way to the periodic regime "
@@ -134,18 +160,58 @@ def atlas_work(a: Any, v: Any, max_length: int, limit: int) -> int:
     return total
 
 
+#: Defaults of the run parameters of each command (None on the parser, so that a value
+#: given beside --from is seen and refused).
+FD_DEFAULTS: dict[str, Any] = {
+    "a": "1/2",
+    "v": "1",
+    "length": 1000,
+    "densities": None,  # the grid DEFAULT_DENSITIES, the densities L can hold
+    "starts": "free,jammed,random,perturbed",
+    "seeds": 1,
+    "seed": 0,
+    "max_work": MAX_WORK,
+}
+DEFAULT_DENSITIES = "0.02:0.98:0.02"
+
+
+def default_densities(length: int) -> list[Any]:
+    """The grid 0.02:0.98:0.02 without the densities a ring of ``length`` sites cannot
+    hold (rounding to no particle or to a full ring): chosen to fit L, as the user gave
+    none."""
+    from .common import parse_densities, ring_count
+
+    fit = []
+    for rho in parse_densities(DEFAULT_DENSITIES):
+        try:
+            ring_count(rho, length)
+        except ModelError:
+            continue
+        fit.append(rho)
+    if not fit:
+        raise ModelError(
+            f"--length {length} holds no density of the default grid {DEFAULT_DENSITIES}; "
+            "use --length 2 or more"
+        )
+    return fit
+
+
 def cmd_fd(args: argparse.Namespace) -> int:
     from blank_traffic import plot
 
     from .common import load, parameters, parse_densities, ring_count
     from .fd import RANDOM_FAMILIES, check_starts, fundamental_diagram_experiment
 
-    check_outputs(args)
+    resolve(args, FD_DEFAULTS)
+    check_outputs(args, "fd")
     if args.source is not None:
         data = load(args.source, "fd")
     else:
         a, v = parameters(args.a, args.v)
-        densities = parse_densities(args.densities)
+        if args.densities is None:
+            densities = default_densities(args.length)
+        else:
+            densities = parse_densities(args.densities)
         starts = check_starts(args.starts, v)
         rings = len(densities) * sum(args.seeds if s in RANDOM_FAMILIES else 1 for s in starts)
         check_work(rings * ring_work(args.length, a, v), f"fd: {rings} rings", args.max_work)
@@ -185,30 +251,39 @@ def register_fd(parser: argparse.ArgumentParser) -> None:
         "The fundamental diagram by experiment (Fig. 3): for each density and start family "
         "the exact time-average velocity V of a ring (cycle detection), beside (e:00)."
     )
-    parser.add_argument("--a", default="1/2", help="acceleration a, e.g. 1/2 (default 1/2)")
-    parser.add_argument("--v", default="1", help="maximal velocity v (default 1)")
-    parser.add_argument("--length", type=count("--length"), default=1000, help="ring length L")
+    parser.add_argument("--a", help="acceleration a, e.g. 1/2 (default 1/2)")
+    parser.add_argument("--v", help="maximal velocity v (default 1)")
+    parser.add_argument("--length", type=count("--length"), help="ring length L (default 1000)")
     parser.add_argument(
         "--densities",
-        default="0.02:0.98:0.02",
         help="start:stop:step or a comma list, each in (0, 1); rho stands for the ring "
-        "with round(rho L) particles (default 0.02:0.98:0.02)",
+        "with round(rho L) particles (default 0.02:0.98:0.02, the densities L can hold)",
     )
     parser.add_argument(
         "--starts",
-        default="free,jammed,random,perturbed",
         help="comma list of free, jammed, random, random-velocities, perturbed "
         "(default free,jammed,random,perturbed)",
     )
     parser.add_argument(
-        "--seeds", type=count("--seeds"), default=1, help="rings per density of each random start"
+        "--seeds", type=count("--seeds"), help="rings per density of each random start (default 1)"
     )
     parser.add_argument(
-        "--seed", type=count("--seed", 0), default=0, help="first seed of the random starts"
+        "--seed", type=count("--seed", 0), help="first seed of the random starts (default 0)"
     )
     add_work_limit(parser)
     add_outputs(parser, "fd")
     parser.set_defaults(run=cmd_fd)
+
+
+HYSTERESIS_DEFAULTS: dict[str, Any] = {
+    "a": "1/2",
+    "v": "1",
+    "length": 1000,
+    "protocol": "gentle",
+    "seed": 0,
+    "seeds": 1,
+    "max_work": MAX_WORK,
+}
 
 
 def cmd_hysteresis(args: argparse.Namespace) -> int:
@@ -217,7 +292,8 @@ def cmd_hysteresis(args: argparse.Namespace) -> int:
     from .common import load, parameters
     from .hysteresis import check_protocol, hysteresis_experiment
 
-    check_outputs(args)
+    resolve(args, HYSTERESIS_DEFAULTS)
+    check_outputs(args, "hysteresis")
     if args.source is not None:
         data = load(args.source, "hysteresis")
     else:
@@ -256,22 +332,24 @@ def register_hysteresis(parser: argparse.ArgumentParser) -> None:
         "hole with velocity 0 (capping the particle behind), remove a uniformly random "
         "particle."
     )
-    parser.add_argument("--a", default="1/2", help="acceleration a (default 1/2)")
-    parser.add_argument("--v", default="1", help="maximal velocity v (default 1)")
-    parser.add_argument("--length", type=count("--length"), default=1000, help="ring length L")
-    parser.add_argument("--protocol", default="gentle", help="gentle or random")
+    parser.add_argument("--a", help="acceleration a (default 1/2)")
+    parser.add_argument("--v", help="maximal velocity v (default 1)")
+    parser.add_argument("--length", type=count("--length"), help="ring length L (default 1000)")
+    parser.add_argument("--protocol", help="gentle or random (default gentle)")
     parser.add_argument(
-        "--seed", type=count("--seed", 0), default=0, help="seed of the random protocol"
+        "--seed", type=count("--seed", 0), help="seed of the random protocol (default 0)"
     )
     parser.add_argument(
         "--seeds",
         type=count("--seeds"),
-        default=1,
-        help="random protocol: loops with seeds SEED, SEED + 1, ...",
+        help="random protocol: loops with seeds SEED, SEED + 1, ... (default 1)",
     )
     add_work_limit(parser)
     add_outputs(parser, "hysteresis")
     parser.set_defaults(run=cmd_hysteresis)
+
+
+ATLAS_DEFAULTS: dict[str, Any] = {"a": "1/2", "v": "2", "max_length": 10, "max_work": MAX_WORK}
 
 
 def cmd_atlas(args: argparse.Namespace) -> int:
@@ -280,7 +358,8 @@ def cmd_atlas(args: argparse.Namespace) -> int:
     from .atlas import atlas_experiment, check_atlas
     from .common import load, parameters
 
-    check_outputs(args)
+    resolve(args, ATLAS_DEFAULTS)
+    check_outputs(args, "atlas")
     if args.source is not None:
         data = load(args.source, "atlas")
     else:
@@ -309,12 +388,11 @@ def register_atlas(parser: argparse.ArgumentParser) -> None:
         "rotation class), every distinct time-average velocity per density, and for each "
         "value (e:00) does not give the smallest ring that produces it."
     )
-    parser.add_argument("--a", default="1/2", help="acceleration a (default 1/2)")
-    parser.add_argument("--v", default="2", help="maximal velocity v (default 2)")
+    parser.add_argument("--a", help="acceleration a (default 1/2)")
+    parser.add_argument("--v", help="maximal velocity v (default 2)")
     parser.add_argument(
         "--max-length",
         type=count("--max-length"),
-        default=10,
         help="largest ring length (default 10)",
     )
     add_work_limit(parser)

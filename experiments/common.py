@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 from collections.abc import Iterable
 from fractions import Fraction
 from math import floor
@@ -58,9 +59,14 @@ def parse_densities(text: str) -> list[Fraction]:
     return values
 
 
-def ring_count(rho: Fraction, length: int) -> int:
+def ring_count(rho: object, length: object) -> int:
     """N = round(rho L), halves up: the particles of the ring that stands for rho; refused
-    when L is too small to hold the density with 1 <= N <= L - 1."""
+    when rho is not a density in (0, 1) or L not a whole number >= 1, and when L is too
+    small to hold the density with 1 <= N <= L - 1."""
+    rho = to_fraction(rho, "rho")
+    if not 0 < rho < 1:
+        raise ModelError(f"rho must be a density in (0, 1), got {rho}; e.g. rho = 1/3")
+    length = check_length(length, 1)
     count = floor(rho * length + Fraction(1, 2))
     if not 1 <= count <= length - 1:
         need = max(
@@ -75,9 +81,14 @@ def ring_count(rho: Fraction, length: int) -> int:
 
 
 def check_length(length: object, least: int = 2) -> int:
-    if isinstance(length, bool) or not isinstance(length, int) or length < least:
+    """A whole number of sites >= ``least`` (an int or a NumPy integer, not a bool)."""
+    import numbers
+
+    if isinstance(length, bool) or not isinstance(length, numbers.Integral):
         raise ModelError(f"--length must be a whole number >= {least}, got {length!r}")
-    return length
+    if int(length) < least:
+        raise ModelError(f"--length must be a whole number >= {least}, got {length!r}")
+    return int(length)
 
 
 def lower_branch(rho: Fraction, a: Fraction, v: Fraction) -> Fraction:
@@ -108,19 +119,50 @@ def parameters(a: object, v: object) -> tuple[Fraction, Fraction]:
     return positive(a, "--a"), positive(v, "--v")
 
 
+#: Largest file --from reads (bytes): far beyond any output, short of a memory problem.
+MAX_SOURCE = 2**30
+
+
+def _no_constant(name: str) -> None:
+    raise ValueError(f"{name} is not a JSON number")
+
+
 def load(path: str, kind: str) -> dict[str, Any]:
-    """A JSON file written by the command ``kind`` (checked), for redrawing (--from)."""
+    """A JSON file written by the command ``kind``, checked against its schema
+    (``experiments/schema.py``) before any of it is used (--from); a bad file is one line
+    naming the first bad field."""
+    from .schema import SCHEMAS, first_error
+
     try:
-        data = json.loads(Path(path).read_text(encoding="utf-8"))
+        size = os.path.getsize(path)
+        if size > MAX_SOURCE:
+            raise ModelError(
+                f"--from {path}: {size} bytes, more than any output of blank-traffic "
+                f"{kind} --json ({MAX_SOURCE} bytes at most)"
+            )
+        text = Path(path).read_text(encoding="utf-8")
     except FileNotFoundError:
         raise ModelError(f"--from {path}: no such file") from None
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
-        raise ModelError(f"--from {path}: not a JSON file of blank-traffic ({err})") from None
+    except IsADirectoryError:
+        raise ModelError(f"--from {path}: is a folder; give the JSON file") from None
+    except (OSError, UnicodeDecodeError) as err:
+        reason = err.strerror if isinstance(err, OSError) else "not UTF-8 text"
+        raise ModelError(f"--from {path}: cannot read it ({reason or err})") from None
+    try:
+        data = json.loads(text, parse_constant=_no_constant)
+    except RecursionError:
+        raise ModelError(f"--from {path}: nested too deeply to be a blank-traffic file") from None
+    except ValueError as err:  # JSONDecodeError, NaN, an integer of over 4300 digits
+        reason = " ".join(str(err).split())[:120]
+        raise ModelError(f"--from {path}: not a JSON file of blank-traffic ({reason})") from None
     if not isinstance(data, dict) or data.get("kind") != KINDS[kind]:
         raise ModelError(
             f"--from {path}: not the output of 'blank-traffic {kind} --json' "
-            f"(its kind is {data.get('kind') if isinstance(data, dict) else None!r})"
+            f"(its kind is {repr(data.get('kind') if isinstance(data, dict) else None)[:40]})"
         )
+    error = first_error(data, SCHEMAS[kind])
+    if error is not None:
+        raise ModelError(f"--from {path}: {error} (not as 'blank-traffic {kind} --json' writes)")
     return data
 
 

@@ -3,9 +3,9 @@ equal to the spec, the pictures are written, bad arguments give one line and sta
 
 from __future__ import annotations
 
-import builtins
 import itertools
 import json
+import sys
 from fractions import Fraction
 from pathlib import Path
 from typing import Any
@@ -214,34 +214,27 @@ def test_from_a_file_that_is_not_ours(tmp_path: Path, capsys: pytest.CaptureFixt
     assert not (tmp_path / "x.png").exists()
 
 
-def test_without_matplotlib_json_and_one_line_hint(
+def test_without_matplotlib_a_picture_is_refused_before_the_run(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    real = builtins.__import__
-
-    def no_matplotlib(name: str, *args: Any, **kwargs: Any) -> Any:
-        if name.split(".")[0] == "matplotlib":
-            raise ImportError(name)
-        return real(name, *args, **kwargs)
-
-    monkeypatch.setattr(builtins, "__import__", no_matplotlib)
+    """One rule for every command (issue 17, item 10): a picture without matplotlib is
+    exit status 2 and one line naming the extra, before any work (as simulate --png)."""
+    for name in [m for m in sys.modules if m.split(".")[0] == "matplotlib"]:
+        monkeypatch.setitem(sys.modules, name, None)
+    monkeypatch.setitem(sys.modules, "matplotlib", None)  # import matplotlib: ImportError
     out = tmp_path / "fd.json"
-    code, _, err = run(
-        [
-            "fd",
-            "--length",
-            "10",
-            "--densities",
-            "0.5",
-            "--json",
-            str(out),
-            "--png",
-            str(tmp_path / "p.png"),
-        ],
-        capsys,
-    )
-    assert code == 0 and out.exists() and not (tmp_path / "p.png").exists()
-    assert err.count("\n") == 1 and "pip install 'blank-traffic[plot]'" in err
+    main(["fd", "--length", "10", "--densities", "0.5", "--json", str(out)])
+    capsys.readouterr()
+    for argv in (
+        ["fd", "--length", "10", "--densities", "0.5", "--json", str(tmp_path / "n.json")],
+        ["fd", "--from", str(out)],
+        ["hysteresis", "--length", "6"],
+        ["atlas", "--max-length", "3"],
+    ):
+        code, _, err = run([*argv, "--png", str(tmp_path / "p.png")], capsys)
+        assert code == 2, argv
+        assert err.count("\n") == 1 and "pip install 'blank-traffic[plot]'" in err
+    assert not (tmp_path / "p.png").exists() and not (tmp_path / "n.json").exists()
 
 
 def test_space_time_writes_png_and_svg(tmp_path: Path) -> None:
