@@ -19,6 +19,7 @@ from typing import IO, Any
 
 from blank_traffic import __version__, diagram
 from blank_traffic.experiments.cli import register_atlas, register_fd, register_hysteresis
+from blank_traffic.experiments.report import register_report
 from blank_traffic.output import (
     PAPER,
     atomic_path,
@@ -793,6 +794,7 @@ EXTENSIONS: list[tuple[str, Callable[[argparse.ArgumentParser], None]]] = [
     ("fd", register_fd),
     ("hysteresis", register_hysteresis),
     ("atlas", register_atlas),
+    ("report", register_report),
 ]
 
 
@@ -847,6 +849,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     except MemoryError:
         print("blank-traffic: error: out of memory; run a smaller input", file=sys.stderr)
         return 2
+    except ModuleNotFoundError as err:
+        line = missing_extra(err)
+        if line is None:
+            raise
+        print(f"blank-traffic: error: {line}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("blank-traffic: interrupted", file=sys.stderr)
         if argv is None:
@@ -855,6 +863,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     except BrokenPipeError:
         _quiet_stdout()
         return 0
+
+
+def missing_extra(err: ModuleNotFoundError) -> str | None:
+    """The one line for an optional dependency that is not installed (the extra that
+    provides it), or None when the missing module is not one of ours to name."""
+    from blank_traffic.extras import EXTRA_OF
+
+    top = (err.name or "").split(".")[0]
+    if top not in EXTRA_OF:
+        return None
+    return (
+        f"this command needs {top}, which is not installed; "
+        f"install it with: pip install 'blank-traffic[{EXTRA_OF[top]}]'"
+    )
 
 
 def _exit_now(status: int) -> None:

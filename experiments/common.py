@@ -127,7 +127,7 @@ def _no_constant(name: str) -> None:
     raise ValueError(f"{name} is not a JSON number")
 
 
-def load(path: str, kind: str) -> dict[str, Any]:
+def load(path: str, kind: str, option: str = "--from") -> dict[str, Any]:
     """A JSON file written by the command ``kind``, checked against its schema
     (``experiments/schema.py``) before any of it is used (--from); a bad file is one line
     naming the first bad field."""
@@ -137,32 +137,32 @@ def load(path: str, kind: str) -> dict[str, Any]:
         size = os.path.getsize(path)
         if size > MAX_SOURCE:
             raise ModelError(
-                f"--from {path}: {size} bytes, more than any output of blank-traffic "
+                f"{option} {path}: {size} bytes, more than any output of blank-traffic "
                 f"{kind} --json ({MAX_SOURCE} bytes at most)"
             )
         text = Path(path).read_text(encoding="utf-8")
     except FileNotFoundError:
-        raise ModelError(f"--from {path}: no such file") from None
+        raise ModelError(f"{option} {path}: no such file") from None
     except IsADirectoryError:
-        raise ModelError(f"--from {path}: is a folder; give the JSON file") from None
+        raise ModelError(f"{option} {path}: is a folder; give the JSON file") from None
     except (OSError, UnicodeDecodeError) as err:
         reason = err.strerror if isinstance(err, OSError) else "not UTF-8 text"
-        raise ModelError(f"--from {path}: cannot read it ({reason or err})") from None
+        raise ModelError(f"{option} {path}: cannot read it ({reason or err})") from None
     try:
         data = json.loads(text, parse_constant=_no_constant)
     except RecursionError:
-        raise ModelError(f"--from {path}: nested too deeply to be a blank-traffic file") from None
+        raise ModelError(f"{option} {path}: nested too deeply to be a blank-traffic file") from None
     except ValueError as err:  # JSONDecodeError, NaN, an integer of over 4300 digits
         reason = " ".join(str(err).split())[:120]
-        raise ModelError(f"--from {path}: not a JSON file of blank-traffic ({reason})") from None
+        raise ModelError(f"{option} {path}: not a JSON file of blank-traffic ({reason})") from None
     if not isinstance(data, dict) or data.get("kind") != KINDS[kind]:
         raise ModelError(
-            f"--from {path}: not the output of 'blank-traffic {kind} --json' "
+            f"{option} {path}: not the output of 'blank-traffic {kind} --json' "
             f"(its kind is {repr(data.get('kind') if isinstance(data, dict) else None)[:40]})"
         )
     error = first_error(data, SCHEMAS[kind])
     if error is not None:
-        raise ModelError(f"--from {path}: {error} (not as 'blank-traffic {kind} --json' writes)")
+        raise ModelError(f"{option} {path}: {error} (not as 'blank-traffic {kind} --json' writes)")
     return data
 
 
