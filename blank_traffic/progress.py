@@ -25,10 +25,20 @@ class Progress:
         self.enabled = _is_terminal(self.stream)
 
     def update(self, n: int = 1) -> None:
-        """Count ``n`` more units of work done, and redraw when it is time."""
+        """Count ``n`` more units of work done, and redraw when it is time; at the total
+        the bar ends its line (a bar used without ``with`` closes itself)."""
         self.done += n
         if self.enabled and time.monotonic() - self.start >= self.delay:
             self.draw()
+        if self.done >= self.total > 0:
+            self.close()
+
+    def close(self) -> None:
+        """End the bar's line, once, if it was drawn."""
+        if self.drawn:
+            self.stream.write("\n")
+            self.stream.flush()
+            self.drawn = False
 
     def draw(self) -> None:
         """Redraw the bar in place."""
@@ -51,9 +61,7 @@ class Progress:
         error: BaseException | None,
         trace: TracebackType | None,
     ) -> None:
-        if self.drawn:
-            self.stream.write("\n")
-            self.stream.flush()
+        self.close()
 
 
 def _is_terminal(stream: TextIO) -> bool:

@@ -32,6 +32,8 @@ from typing import Any
 
 from blank_traffic.spec import ModelError, render
 
+from blank_traffic.progress import Progress
+
 from .common import KINDS, branch, critical, frac, parameters
 
 PROTOCOLS = ("gentle", "random")
@@ -84,7 +86,12 @@ class Sweep:
     def __init__(self, a: Fraction, v: Fraction, length: int) -> None:
         import numpy as np
 
-        self.a, self.v, self.length = a, v, length
+        from .common import check_length
+
+        a, v = parameters(a, v)  # checked at the boundary (issue 17, item 9)
+        self.a, self.v, self.length = a, v, check_length(length, 1)
+        # a bar per settlement (a loop at L = 10^4 runs for hours); ends itself at the total
+        self.bar = Progress(2 * self.length - 3, f"hysteresis L = {self.length}", delay=1.0)
         self.q = a.denominator * v.denominator
         self.vq = int(v * self.q)
         self.sites: Any = np.zeros(0, np.int64)
@@ -108,9 +115,18 @@ class Sweep:
 
         self.sites, self.vel = np.delete(self.sites, k), np.delete(self.vel, k)
 
+    def check_room(self, adding: bool) -> None:
+        """Refuse adding to a full ring or removing from (or settling) an empty one."""
+        n = len(self.sites)
+        if adding and n >= self.length:
+            raise ModelError(f"the ring of {self.length} sites is full; remove a particle first")
+        if not adding and n == 0:
+            raise ModelError("the ring has no particle; add one first")
+
     def add_gentle(self) -> None:
         import numpy as np
 
+        self.check_room(adding=True)
         n = len(self.sites)
         if n == 0:
             start, run = 0, self.length
@@ -127,6 +143,7 @@ class Sweep:
     def add_random(self, rng: random.Random) -> None:
         import numpy as np
 
+        self.check_room(adding=True)
         free = np.ones(self.length, bool)
         free[self.sites] = False
         self.insert(int(rng.choice(np.flatnonzero(free))), 0)
@@ -134,10 +151,12 @@ class Sweep:
     def remove_gentle(self) -> None:
         import numpy as np
 
+        self.check_room(adding=False)
         leader = longest_jam_leader(self.sites, self.vel, self.q, self.length)
         self.remove(0 if leader is None else int(np.searchsorted(self.sites, leader)))
 
     def remove_random(self, rng: random.Random) -> None:
+        self.check_room(adding=False)
         self.remove(rng.randrange(len(self.sites)))
 
     def config(self) -> tuple[Fraction, ...]:
@@ -152,6 +171,8 @@ class Sweep:
         configuration before the run (``start``, paper notation), for replaying."""
         import blank_traffic.impl as impl
 
+        self.check_room(adding=False)
+        self.bar.update()
         before = render(self.config(), self.a, " ") if self.length <= REPLAY_LENGTH else None
 
         ring = impl.Ring.from_arrays(self.sites, self.vel, self.length, self.a, self.v, self.q)

@@ -22,18 +22,34 @@ from math import floor
 
 from .averages import gamma1, gamma2
 from .errors import ModelError
+from .model import check_admissible
 from .notation import HOLE, Config
-from .params import RationalLike, positive, to_fraction
+from .params import RationalLike, positive, shown, to_fraction, whole
 
 #: The start families, by the names the command line uses.
 FAMILIES = ("free", "jammed", "random", "random-velocities", "perturbed")
 
 
+#: Longest ring a construction builds: a spec configuration takes about 100 bytes a site.
+MAX_LENGTH = 10**8
+
+
 def check_length(length: object) -> int:
-    """A ring length L: a whole number >= 1."""
-    if isinstance(length, bool) or not isinstance(length, int) or length < 1:
-        raise ModelError(f"length must be a whole number >= 1, got {length!r}")
-    return length
+    """A ring length L: a whole number (an int or any Integral, e.g. numpy.int64; not a
+    bool) from 1 to ``MAX_LENGTH``."""
+    size = whole(length, "length", 1)
+    if size > MAX_LENGTH:
+        raise ModelError(
+            f"length {shown(size)}: a spec configuration of more than {MAX_LENGTH} sites "
+            "does not fit in memory; use a shorter ring"
+        )
+    return size
+
+
+def check_seed(seed: object) -> int:
+    """A seed of the random families: a whole number >= 0 (None, True and a negative
+    number are refused: ``random.Random`` would take the clock, 1, or |seed|)."""
+    return whole(seed, "seed", 0)
 
 
 def check_density(rho: RationalLike) -> Fraction:
@@ -145,7 +161,7 @@ def random(rho: RationalLike, length: int, seed: int) -> Config:
     """
     size = check_length(length)
     count = rounded_count(rho, size)
-    rng = _random.Random(seed)
+    rng = _random.Random(check_seed(seed))
     out = [HOLE] * size
     for site in random_sites(count, size, rng):
         out[site] = Fraction(0)
@@ -177,7 +193,7 @@ def random_velocities(
     q = velocity_grid(acc)
     size = check_length(length)
     count = rounded_count(rho, size)
-    rng = _random.Random(seed)
+    rng = _random.Random(check_seed(seed))
     sites = random_sites(count, size, rng)
     top = floor(vmax * q)
     out = [HOLE] * size
@@ -232,7 +248,7 @@ def instability_sites(x: Config, a: RationalLike, v: RationalLike = 1) -> list[i
     Returns the n~_i.  On L sites at most log2(L) + 1 of them: a set of density
     O(log L / L), the finite counterpart of the proof's zero density.
     """
-    config = tuple(to_fraction(e, f"site {i}") for i, e in enumerate(x))
+    config = check_admissible(x, v, "ring")  # a site is a hole (-1) or a velocity >= 0
     threshold = gamma1(a, v)
     found: list[int] = []
     start = 0
@@ -253,8 +269,9 @@ def perturbation(x: Config, a: RationalLike, v: RationalLike = 1) -> Config:
     has no room, and filling holes would change the density; only velocities change, so
     y has the density of x exactly and is admissible ((e:adm-pos): a velocity 0 never
     reaches the next particle)."""
-    sites = {0, *instability_sites(x, a, v)}
-    return tuple(Fraction(0) if i in sites and e != HOLE else e for i, e in enumerate(x))
+    config = check_admissible(x, v, "ring")
+    sites = {0, *instability_sites(config, a, v)}
+    return tuple(Fraction(0) if i in sites and e != HOLE else e for i, e in enumerate(config))
 
 
 def perturbed(rho: RationalLike, length: int, a: RationalLike, v: RationalLike = 1) -> Config:
@@ -278,19 +295,22 @@ def start(
     seed: int = 0,
 ) -> Config:
     """The configuration of the named start family (``FAMILIES``); ``seed`` for the random
-    ones (ignored by the others)."""
+    ones (checked, and ignored by the others).  Every parameter is checked whatever the
+    family uses: a and v positive rationals, the seed a whole number >= 0."""
+    if not isinstance(family, str) or family not in FAMILIES:
+        raise ModelError(f"start must be one of {', '.join(FAMILIES)}, got {shown(family)}")
+    positive(a, "a")
+    positive(v, "v")
+    check_seed(seed)
     if family == "free":
         return free(rho, length, v)
     if family == "jammed":
-        positive(v, "v")
         return jammed(rho, length)
     if family == "random":
         return random(rho, length, seed)
     if family == "random-velocities":
         return random_velocities(rho, length, seed, a, v)
-    if family == "perturbed":
-        return perturbed(rho, length, a, v)
-    raise ModelError(f"start must be one of {', '.join(FAMILIES)}, got {family!r}")
+    return perturbed(rho, length, a, v)
 
 
 __all__ = [
