@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # The built wheel, installed into fresh virtual environments in a temporary directory
 # outside the repository (so nothing is imported from the source tree):
-#   1. with the [engine,proofs] extras: the CLI simulates the Introduction's example and
-#      runs the formal check adm-preservation;
+#   1. with every extra ([all]): the CLI simulates the Introduction's example, runs the
+#      formal check adm-preservation, and every README command (.ci/readme_commands.py);
 #   2. bare (no extras, --no-deps; the package has no dependencies): blank_traffic.spec
-#      imports with no numpy present, and simulate --random fails in one line naming the
-#      engine extra, exit status 2.
+#      imports with no numpy present, simulate --random fails in one line naming the
+#      engine extra, exit status 2, and every README command either runs (it needs only
+#      the spec) or exits 2 in one line naming its extra (.ci/readme_commands.py).
 # Usage: .ci/wheel-check.sh [WHEEL]   (default: the newest dist/*.whl; PYTHON picks python)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+ROOT="$(pwd)"
 PY="${PYTHON:-python3}"
 WHEEL="${1:-$(ls -t dist/blank_traffic-*.whl 2>/dev/null | head -n 1)}"
 if [ -z "$WHEEL" ] || [ ! -f "$WHEEL" ]; then
@@ -21,14 +23,16 @@ trap 'rm -rf "$TMP"' EXIT
 cd "$TMP"
 fail() { echo "wheel-check: $*" >&2; exit 1; }
 
-echo "wheel-check: $(basename "$WHEEL") with [engine,proofs] in $TMP/full"
+echo "wheel-check: $(basename "$WHEEL") with [all] in $TMP/full"
 "$PY" -m venv "$TMP/full"
-"$TMP/full/bin/python" -m pip install --quiet --disable-pip-version-check "$WHEEL[engine,proofs]"
+"$TMP/full/bin/python" -m pip install --quiet --disable-pip-version-check "$WHEEL[all]"
 got="$("$TMP/full/bin/blank-traffic" simulate 01..1. --a 1/2 --steps 3)"
 want=$'01..1.\na.1..0\n1..1.0\n.1..0a'
 [ "$got" = "$want" ] || fail "simulate printed '$got', expected the Introduction's example"
 "$TMP/full/bin/blank-traffic" prove adm-preservation | tee "$TMP/prove.txt"
 grep -q "proved" "$TMP/prove.txt" || fail "prove adm-preservation did not say proved"
+"$PY" "$ROOT/.ci/readme_commands.py" "$TMP/full/bin" full "$ROOT/README.md" \
+    || fail "a README command failed with every extra installed"
 
 echo "wheel-check: bare $(basename "$WHEEL") in $TMP/bare"
 "$PY" -m venv "$TMP/bare"
@@ -55,4 +59,6 @@ set -e
 grep -q "blank-traffic\[engine\]" "$TMP/err.txt" || fail "the error does not name the engine extra"
 [ ! -s "$TMP/out.txt" ] || fail "simulate --random printed to stdout"
 echo "wheel-check: without numpy: $(cat "$TMP/err.txt")"
+"$PY" "$ROOT/.ci/readme_commands.py" "$TMP/bare/bin" bare "$ROOT/README.md" \
+    || fail "a README command failed in the bare install"
 echo "wheel-check: ok"

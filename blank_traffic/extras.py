@@ -19,6 +19,7 @@ EXTRA_OF = {
     "z3": "proofs",
     "sympy": "proofs",
     "hypothesis": "test",
+    "jsonschema": "test",
     "matplotlib": "plot",
     "dask": "dist",
     "distributed": "dist",

@@ -29,11 +29,39 @@ transient, not a table of every visited state, nor the L steps a free flow needs
 repeat exactly.
 """
 
-from .api import run, state, step, time_average_velocity
-from .backend import available, kernels
-from .batch import batch_run, batch_step, from_batch, to_batch
-from .state import Chain, Line, Ring
-from .units import Units
+from __future__ import annotations
+
+import importlib
+import sys
+import types
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from .api import run, state, step, time_average_velocity
+    from .backend import available, kernels
+    from .batch import batch_run, batch_step, from_batch, to_batch
+    from .state import Chain, Line, Ring
+    from .units import Units
+
+#: Where each public name lives.  Loaded on first use (PEP 562), so that importing
+#: ``blank_traffic.impl.units`` (the unit type, used by the search's enumeration) or this
+#: package loads no numpy: the bare install runs everything that needs only the spec.
+_HOME = {
+    "run": "api",
+    "state": "api",
+    "step": "api",
+    "time_average_velocity": "api",
+    "available": "backend",
+    "kernels": "backend",
+    "batch_run": "batch",
+    "batch_step": "batch",
+    "from_batch": "batch",
+    "to_batch": "batch",
+    "Chain": "state",
+    "Line": "state",
+    "Ring": "state",
+    "Units": "units",
+}
 
 __all__ = [
     "Chain",
@@ -51,3 +79,31 @@ __all__ = [
     "time_average_velocity",
     "to_batch",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    home = _HOME.get(name)
+    if home is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.{home}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_HOME))
+
+
+class _Package(types.ModuleType):
+    """``impl.state`` is the function ``api.state``, as it was when this package imported
+    everything at once; the import system, loading the submodule ``impl/state.py``, would
+    bind the module to that name, so that one binding is skipped (the module stays in
+    ``sys.modules["blank_traffic.impl.state"]``)."""
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        if name == "state" and isinstance(value, types.ModuleType):
+            return
+        super().__setattr__(name, value)
+
+
+sys.modules[__name__].__class__ = _Package

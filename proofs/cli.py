@@ -161,6 +161,10 @@ def selected(ids: list[str]) -> list[Check]:
     """The checks named (check ids, or claim ids standing for all their checks)."""
     from blank_traffic.search.registry import BY_ID as CLAIMS
 
+    from blank_traffic.extras import require
+
+    require("z3", "blank-traffic prove")
+    require("sympy", "blank-traffic prove")
     from .checks import BY_ID, CHECKS  # z3 and sympy load only when checks run
 
     chosen: list[Check] = []
@@ -191,17 +195,35 @@ def list_lines() -> list[str]:
     """``prove --list``: each check's id, its claim and label."""
     from blank_traffic.search.manifest import claim_of_check
 
-    from .checks import CHECKS
-
     owner = claim_of_check()
-    width = max(len(c.id) for c in CHECKS)
+    listed, note = check_labels()
+    width = max(len(ident) for ident, _ in listed)
     out = []
-    for c in CHECKS:
-        text = f"{c.label} (claim {owner.get(c.id, '-')})"
+    for ident, label in listed:
+        text = f"{label} (claim {owner.get(ident, '-')})"
         lines = textwrap.wrap(text, WIDTH - width - 2) or [""]
-        out.append(f"{c.id.ljust(width)}  {lines[0]}")
+        out.append(f"{ident.ljust(width)}  {lines[0]}")
         out += [" " * (width + 2) + line for line in lines[1:]]
-    return out
+    return out + ([note] if note else [])
+
+
+def check_labels() -> tuple[list[tuple[str, str]], str]:
+    """Each check's (id, label): from the registry, or, where its solvers (the ``[proofs]``
+    extra) are not installed, from the checks' records in proofs/manifest.json, saying so."""
+    from importlib.util import find_spec
+
+    if all(find_spec(name) is not None for name in ("z3", "sympy")):
+        from .checks import CHECKS
+
+        return [(c.id, c.label) for c in CHECKS], ""
+    from blank_traffic.search.manifest import load
+
+    entries = [e for e in load()["entries"] if e["engine"] == "symbolic"]
+    note = (
+        "(the checks as recorded in proofs/manifest.json; running them needs z3 and sympy: "
+        "pip install 'blank-traffic[proofs]')"
+    )
+    return [(e["check"], e["label"]) for e in entries], note
 
 
 def cmd_prove(args: argparse.Namespace) -> int:

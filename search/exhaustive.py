@@ -335,15 +335,20 @@ def order_key(claim: Claim, inst: Instance, particles: int) -> tuple[Any, ...]:
 
 
 def uses_fast_path(claim: Claim) -> bool:
-    """Whether the claim runs on its fast path: it has one, and no further hypothesis on
-    instances (``Domain.instance_ok``) that the fast path would have to decide too."""
+    """Whether the claim runs on its fast path: it has one, no further hypothesis on
+    instances (``Domain.instance_ok``) that the fast path would have to decide too, and the
+    engine extra (numpy, numba) is installed.  Without it every instance goes through
+    ``claim.holds`` (the spec): slower, the same verdict and counterexample (by test)."""
     if claim.batch is None or claim.domain.instance_ok is not DEFAULT_INSTANCE_OK:
         return False
-    from blank_traffic.extras import require
+    return engine_installed()
 
-    require("numpy", "the exhaustive engine's fast path")
-    require("numba", "the exhaustive engine's fast path")
-    return True
+
+def engine_installed() -> bool:
+    """numpy and numba import (the ``[engine]`` extra)."""
+    from importlib.util import find_spec
+
+    return all(find_spec(name) is not None for name in ("numpy", "numba"))
 
 
 def search(
