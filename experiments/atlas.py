@@ -37,7 +37,11 @@ def units(a: Fraction, v: Fraction) -> tuple[int, int, int, int]:
 
 
 def check_atlas(a: Fraction, v: Fraction, max_length: int) -> None:
-    """Refuse an atlas whose codes would leave int64 or that is far too large to run."""
+    """Refuse an atlas whose codes would leave int64 or that is far too large to run, and
+    a --max-length that is not a whole number >= 1 (no ring: an empty atlas)."""
+    from .common import check_length
+
+    max_length = check_length(max_length, 1, "--max-length")
     _, _, vq, _ = units(a, v)
     base = vq + 2
     if base**max_length >= 2**62:
@@ -201,6 +205,7 @@ def atlas_experiment(
 
     acc, vmax = parameters(a, v)
     check_atlas(acc, vmax, max_length)
+    max_length = int(max_length)
     _, q, _, _ = units(acc, vmax)
     jobs: list[Job] = []
     for length in range(1, max_length + 1):

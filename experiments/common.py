@@ -63,10 +63,13 @@ def ring_count(rho: object, length: object) -> int:
     """N = round(rho L), halves up: the particles of the ring that stands for rho; refused
     when rho is not a density in (0, 1) or L not a whole number >= 1, and when L is too
     small to hold the density with 1 <= N <= L - 1."""
-    rho = to_fraction(rho, "rho")
-    if not 0 < rho < 1:
-        raise ModelError(f"rho must be a density in (0, 1), got {rho}; e.g. rho = 1/3")
-    length = check_length(length, 1)
+    density, size = to_fraction(rho, "rho"), check_length(length, 1)
+    if not 0 < density < 1:
+        raise ModelError(f"rho must be a density in (0, 1), got {density}; e.g. rho = 1/3")
+    return _rounded(density, size)
+
+
+def _rounded(rho: Fraction, length: int) -> int:
     count = floor(rho * length + Fraction(1, 2))
     if not 1 <= count <= length - 1:
         need = max(
@@ -80,15 +83,11 @@ def ring_count(rho: object, length: object) -> int:
     return count
 
 
-def check_length(length: object, least: int = 2) -> int:
+def check_length(length: object, least: int = 2, name: str = "--length") -> int:
     """A whole number of sites >= ``least`` (an int or a NumPy integer, not a bool)."""
-    import numbers
+    from blank_traffic.spec.params import whole
 
-    if isinstance(length, bool) or not isinstance(length, numbers.Integral):
-        raise ModelError(f"--length must be a whole number >= {least}, got {length!r}")
-    if int(length) < least:
-        raise ModelError(f"--length must be a whole number >= {least}, got {length!r}")
-    return int(length)
+    return whole(length, name, least)
 
 
 def lower_branch(rho: Fraction, a: Fraction, v: Fraction) -> Fraction:

@@ -170,10 +170,23 @@ def fundamental_diagram_experiment(
     scheduler: str | None = None,
 ) -> dict[str, Any]:
     """The whole diagram as JSON-ready data (every number exact, "p/q")."""
+    from blank_traffic.spec.params import whole
+
     from blank_traffic.output import provenance
     from blank_traffic.sweep import sweep
 
+    from .common import check_length
+
     acc, vmax = parameters(a, v)
+    length = check_length(length, 1)
+    seeds, seed0 = whole(seeds, "seeds", 1), whole(seed0, "seed0", 0)
+    if isinstance(densities, (str, bytes)) or not isinstance(densities, (list, tuple)):
+        raise ModelError(f"densities must be a list of densities in (0, 1), got {densities!r:.40}")
+    if not densities:
+        raise ModelError("densities: no density given; e.g. [Fraction(1, 3)]")
+    if isinstance(starts, str) or not isinstance(starts, (list, tuple)) or not starts:
+        raise ModelError(f"starts must be a nonempty list of {', '.join(FAMILIES)}")
+    starts = check_starts(",".join(str(s) for s in starts), vmax)
     jobs, skipped = jobs_for(acc, vmax, length, densities, starts, seeds, seed0)
     points = sweep(point, jobs, scheduler, label="fd")
     return {
