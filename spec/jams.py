@@ -168,14 +168,18 @@ def lifetime(
     This is the reading Theorem 2.1 needs; (e:life-def) as printed, sup{t > 0: |J(t)| > 0},
     is one less (docs/ERRATA.md, E5).  ``horizon`` defaults to the proven bound w (m + 1),
     so for v >= 1 the default never gives None; a smaller horizon gives None when J
-    outlives it.  For v < 1 no particle ever reaches velocity 1 and every jam outlives
-    any horizon.  With the default horizon the work is capped (``within_work``); an
-    explicit horizon is followed however far it is.
+    outlives it.  For v < 1 no particle ever reaches velocity 1 (and none moves: sigma
+    moves a particle [x_i] = 0 sites), so every jam outlives any horizon: None, decided
+    without running the horizon out (issue 17, item 11).  With the default horizon the
+    work is capped (``within_work``); an explicit horizon is followed however far it is.
     """
     acc = positive(a, "a")
     check_site(n, "n")
     lead = check_site(m, "m")
     raw = entries(x)
+    if positive(v, "v") < 1:  # every [x_i] = 0: no particle moves and J(t) = J for ever
+        jam_history(raw, n, lead, acc, v, 0 if horizon is None else horizon)  # the checks
+        return None
     if horizon is None:
         limit = lifetime_bound(lead, acc)
         history = within_work(jam_history(raw, n, lead, acc, v, limit), len(raw), limit)
