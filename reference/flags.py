@@ -19,7 +19,7 @@ from blank_traffic.spec.model import particle_sites
 
 from blank_traffic import spec
 
-from .codec import decode_config, decode_particles
+from .codec import decode_config, decode_particles, encode_config, encode_particles
 
 DESCRIPTIONS = {
     "RingWrap": "ring: in x or a recorded T^k x a particle is about to move across site L-1 to 0",
@@ -54,6 +54,22 @@ DESCRIPTIONS = {
     "E10": "v >= 2: two neighbours' distances differ by more than w v (ERRATA E10)",
     "E11": "line, a < 1: a basin of a 0-led jam has m - k + 1 != w M + M sites (ERRATA E11)",
     "E12": "line: N_p(x[0, m]) != ceil(W(x[0, m])/w) at a particle m (ERRATA E12)",
+    "NonCanonicalInput": "the input spells a hole -1, or a velocity as 0/1 or not in lowest terms",
+    "WRoundsUp": "1/a is not an integer: w = ceil(1/a) of (e:weight) differs from floor(1/a)",
+}
+
+#: What kind of check each flag marks (as wycheproof's bug types): an erratum of the paper
+#: (docs/ERRATA.md), a value printed in the paper (a known answer), or an edge case.
+ERRATUM, EDGE_CASE, KNOWN_ANSWER = "erratum", "edgeCase", "knownAnswer"
+KINDS = {
+    name: (
+        ERRATUM
+        if name[0] == "E" and name[1:].isdigit() or name == "TheoremPrintedWrong"
+        else KNOWN_ANSWER
+        if name in ("Fig2", "Fig4", "PaperExample")
+        else EDGE_CASE
+    )
+    for name in DESCRIPTIONS
 }
 
 Test = dict[str, Any]
@@ -202,6 +218,13 @@ def e12(boundary: str, a: Fraction, v: Fraction, test: Test) -> bool:
     )
 
 
+def non_canonical(boundary: str, a: Fraction, v: Fraction, test: Test) -> bool:
+    text = test["input"]["x"]
+    if boundary == "signed":
+        return encode_particles(decode_particles(text)) != text
+    return encode_config(decode_config(text)) != text
+
+
 PREDICATES: dict[str, Predicate] = {
     "RingWrap": ring_wrap,
     "LoneParticleOnRing": lambda b, a, v, t: b == "ring" and len(velocities(t)) == 1,
@@ -236,6 +259,8 @@ PREDICATES: dict[str, Predicate] = {
     "E10": lambda b, a, v, t: b != "signed" and e10(b, a, v, t),
     "E11": e11,
     "E12": lambda b, a, v, t: b == "line" and e12(b, a, v, t),
+    "NonCanonicalInput": non_canonical,
+    "WRoundsUp": lambda b, a, v, t: b != "signed" and (1 / a).denominator != 1,
 }
 
 #: Flags given by provenance (the paper's examples), not computed.
@@ -243,11 +268,13 @@ GIVEN = ("Fig2", "Fig4", "PaperExample")
 assert set(PREDICATES) | set(GIVEN) == set(DESCRIPTIONS)
 
 
-#: The predicates that apply to signed tests (the others read nonnegative configurations).
-SIGNED = ("aAbove1", "aEqualsV", "VBelow1", "RationalV", "E1", "E2", "E3", "E4")
+#: The predicates that apply only to signed tests, and every one that applies to them (the
+#: others read nonnegative configurations).
+SIGNED_ONLY = ("E1", "E2", "E3", "E4")
+SIGNED = ("aAbove1", "aEqualsV", "VBelow1", "RationalV", "NonCanonicalInput", *SIGNED_ONLY)
 
 
 def flags_of(boundary: str, a: Fraction, v: Fraction, test: Test) -> list[str]:
     """Every computed flag whose predicate holds on ``test``."""
-    names = SIGNED if boundary == "signed" else [n for n in PREDICATES if n not in SIGNED[4:]]
+    names = SIGNED if boundary == "signed" else [n for n in PREDICATES if n not in SIGNED_ONLY]
     return sorted(name for name in names if PREDICATES[name](boundary, a, v, test))

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import json
 import random
+import re
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from fractions import Fraction
@@ -31,12 +32,14 @@ from .codec import encode_config, encode_particles, rational
 
 SEED = 1234
 EDGE_SIZES = (0, 1, 2, 3, 5, 10, 33)
-#: T^k x is recorded for these k (and T x itself).
-STEPS = (2, 3, 10)
+#: T^k x is recorded for these k (and T x itself); k = 0 is x itself.
+STEPS = (0, 2, 3, 10)
 #: L(x, i, k), the distance each particle covers, is recorded for these k.
-TRAVEL_STEPS = (3,)
+TRAVEL_STEPS = (0, 1, 3, 10)
 FILES = ("ring.json", "line.json", "signed.json")
 SCHEMA = "schema.json"
+#: The version of the hand-kept vectors/schema.json the files follow (its "version").
+SCHEMA_VERSION = "2"
 COMMAND = "blank-traffic vectors generate"
 MODEL = "blank-traffic: M. Blank, J. Stat. Phys. 120 (2005) 627, arXiv:math/0408240"
 
@@ -47,6 +50,15 @@ SLOW = (("1/4", "1/2"), ("1/2", "1/2"), ("1", "1/2"))
 SIGNED_PARAMS = (("1/2", "1"), ("1/3", "1"), ("1", "1"), ("2", "1"), ("1/2", "2"), ("1", "3/2"))
 RANDOM_PER_GROUP = 9
 SIGNED_PER_GROUP = 40
+#: Groups added with schema 2, drawn from a second stream (``SEED + 1``) so that the first
+#: stream, and so every input drawn from it, stays as it was: rational a whose w =
+#: ceil(1/a) is not 1/a (w = 2, 3, 2, 3), so that w = floor(1/a) fails many tests.
+W_A_VALUES = ("2/3", "2/5", "3/4", "3/7")
+W_V_VALUES = ("1", "2")
+#: Groups whose inputs are spelled as docs/CONFORMANCE.md allows but the generator never
+#: writes: ``-1`` for a hole, ``0/1``, fractions not in lowest terms (``2/4``, ``4/2``).
+SPELLING_PARAMS = (("1/2", "1"), ("1/3", "1"), ("2/3", "1"), ("1", "1"), ("3/2", "2"), ("2/5", "2"))
+SPELLING_PER_GROUP = 6
 
 
 # --- Theorem 2.1's basins: the one place the vectors name a variant ----------------------
@@ -187,8 +199,9 @@ def signed_test(particles: Particles, a: Fraction, v: Fraction) -> dict[str, Any
             "admissible": spec.signed_admissible(after, v),
         }
     state, orbit = particles, []
-    for k in range(1, max(STEPS) + 1):
-        state = spec.signed_step(state, a, v, "figure")
+    for k in range(max(STEPS) + 1):
+        if k:
+            state = spec.signed_step(state, a, v, "figure")
         if k in STEPS:
             orbit.append({"k": k, "x": encode_particles(state)})
     expected["figure"]["Tk"] = orbit
@@ -403,7 +416,47 @@ def build_tests() -> dict[str, dict[Key, list[dict[str, Any]]]]:
         acc, vmax = Fraction(a), Fraction(v)
         for particles, comment in random_signed(rng, acc, vmax):
             add("signed", a, v, signed_test(particles, acc, vmax), comment)
+    more = random.Random(SEED + 1)  # schema 2's groups: the first stream is left as it was
+    for boundary in ("ring", "line"):
+        for a in W_A_VALUES:
+            for v in W_V_VALUES:
+                acc, vmax = Fraction(a), Fraction(v)
+                for x, comment in random_inputs(more, acc, vmax, boundary):
+                    add(boundary, a, v, dynamics_test(x, acc, vmax, boundary), comment)
+    for boundary in ("ring", "line"):
+        for a, v in SPELLING_PARAMS:
+            acc, vmax = Fraction(a), Fraction(v)
+            for j in range(SPELLING_PER_GROUP):
+                size = more.randint(3, 12)
+                x = random_config(more, size, more.randint(1, size), acc, vmax, boundary)
+                test = dynamics_test(x, acc, vmax, boundary)
+                test["input"]["x"] = respell(x, j)
+                add(boundary, a, v, test, "input spelled with -1 holes, 0/1, unreduced fractions")
+    for a, v in SIGNED_PARAMS[:2]:
+        acc, vmax = Fraction(a), Fraction(v)
+        for particles, _ in list(random_signed(more, acc, vmax))[8:12]:
+            test = signed_test(particles, acc, vmax)
+            test["input"]["x"] = " ".join(
+                f"{i}:{2 * z.numerator}/{2 * z.denominator}" for i, z in particles
+            )
+            add("signed", a, v, test, "velocities spelled as unreduced fractions")
     return files
+
+
+def respell(x: Config, salt: int) -> str:
+    """``x`` in tokens the generator never writes but docs/CONFORMANCE.md allows: holes as
+    ``-1`` (every other one, all of them when ``salt`` is 0), 0 as ``0/1``, p/q as
+    (c p)/(c q) with c = 2 or 3 (so 1 may be ``2/2``, 1/2 ``2/4``)."""
+    out = []
+    for i, xi in enumerate(x):
+        if xi == HOLE:
+            out.append("-1" if salt == 0 or (i + salt) % 2 == 0 else ".")
+        elif xi == 0:
+            out.append("0/1" if (i + salt) % 3 else "0")
+        else:
+            c = 2 + (i + salt) % 2
+            out.append(f"{c * xi.numerator}/{c * xi.denominator}")
+    return " ".join(out)
 
 
 def random_signed(rng: random.Random, a: Fraction, v: Fraction) -> Iterator[tuple[Particles, str]]:
@@ -432,30 +485,75 @@ def make_signed_admissible(sites: list[int], vel: list[Fraction], v: Fraction) -
                 vel[k + 1] = Fraction(0)
 
 
-def flag_descriptions(used: set[str]) -> dict[str, str]:
-    return {name: F.DESCRIPTIONS[name] for name in sorted(used)}
+def flag_descriptions(used: set[str]) -> dict[str, dict[str, str]]:
+    """Each flag used: its kind (erratum, edgeCase, knownAnswer) and description."""
+    return {
+        name: {"kind": F.KINDS[name], "description": F.DESCRIPTIONS[name]} for name in sorted(used)
+    }
 
 
-def document(name: str, groups: dict[Key, list[dict[str, Any]]]) -> dict[str, Any]:
-    """One file: the header and its groups, tcIds numbered from 1 in file order."""
+# --- stable tcIds ---------------------------------------------------------------------------
+
+#: What names a test for its tcId: (boundary, a, v, input x as written).  Within a file a
+#: test is its group and its input (``build_tests`` merges tests of equal input).
+TestKey = tuple[str, str, str, str]
+
+
+@dataclass
+class Registry:
+    """The tcIds already published in one file: by test key, and the largest ever given
+    (``lastTcId``), so that an id is never reused after its test is removed."""
+
+    ids: dict[TestKey, int] = field(default_factory=dict)
+    last: int = 0
+
+
+def registry_of(doc: dict[str, Any] | None) -> Registry:
+    """The ids of a published file (an empty registry for None)."""
+    if doc is None:
+        return Registry()
+    ids = {
+        (g["boundary"], g["a"], g["v"], t["input"]["x"]): t["tcId"]
+        for g in doc["testGroups"]
+        for t in g["tests"]
+    }
+    return Registry(ids, max([doc.get("lastTcId", 0), *ids.values()]))
+
+
+def document(
+    name: str, groups: dict[Key, list[dict[str, Any]]], registry: Registry | None = None
+) -> dict[str, Any]:
+    """One file: the header and its groups.  A test keeps the tcId ``registry`` gives its
+    key; a new test gets the next id after the largest ever given, in file order; tests are
+    listed by tcId within their group, so a new one is appended to it."""
     from blank_traffic import __version__
 
-    tc = 0
+    known = registry or Registry()
+    last = known.last
     out_groups = []
     used: set[str] = set()
+    count = 0
     for (boundary, a, v), tests in sorted(groups.items(), key=lambda kv: group_order(kv[0])):
         numbered = []
         for test in tests:
-            tc += 1
+            key = (boundary, a, v, test["input"]["x"])
+            tc = known.ids.get(key)
+            if tc is None:
+                last += 1
+                tc = last
             used.update(test["flags"])
             numbered.append({"tcId": tc, **test})
+        numbered.sort(key=lambda t: t["tcId"])
+        count += len(numbered)
         out_groups.append({"boundary": boundary, "a": a, "v": v, "tests": numbered})
     return {
         "model": MODEL,
         "version": __version__,
         "generator": f"{COMMAND}   (blank_traffic.reference.vectors, seed {SEED})",
         "schema": SCHEMA,
-        "numberOfTests": tc,
+        "schemaVersion": SCHEMA_VERSION,
+        "numberOfTests": count,
+        "lastTcId": last,
         "notes": NOTES[name],
         "flags": flag_descriptions(used),
         "testGroups": out_groups,
@@ -514,23 +612,35 @@ def dumps(doc: dict[str, Any]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def generate() -> dict[str, str]:
-    """Every file's text: the three vector files and the schema."""
-    files = build_tests()
-    out = {name: dumps(document(name, files[name])) for name in FILES}
-    out[SCHEMA] = json.dumps(schema(), indent=1) + "\n"
-    return out
+def render(
+    files: dict[str, dict[Key, list[dict[str, Any]]]], previous: dict[str, dict[str, Any]] | None
+) -> dict[str, str]:
+    """The text of every vector file, the tcIds taken from ``previous`` (the published
+    files, by name; None: ids from 1)."""
+    docs = previous or {}
+    return {name: dumps(document(name, files[name], registry_of(docs.get(name)))) for name in FILES}
+
+
+def generate(previous: dict[str, dict[str, Any]] | None = None) -> dict[str, str]:
+    """Every vector file's text (vectors/schema.json is kept by hand); tcIds from
+    ``previous``, by default the shipped files."""
+    if previous is None:
+        previous = load() if all((default_dir() / name).is_file() for name in FILES) else {}
+    return render(build_tests(), previous)
 
 
 def write(out_dir: str | Path) -> list[Path]:
-    """Generate into ``out_dir`` (which must exist), each file written atomically."""
+    """Generate into ``out_dir`` (which must exist), each file written atomically.  The
+    tcIds already published are those of the files in ``out_dir`` when it has them all,
+    else of the shipped ones."""
     from blank_traffic.output import write_text
 
     folder = Path(out_dir)
     if not folder.is_dir():
         raise ModelError(f"--out {folder}: not a folder; create it first")
+    previous = load(folder) if all((folder / name).is_file() for name in FILES) else None
     paths = []
-    for name, text in generate().items():
+    for name, text in generate(previous).items():
         write_text(folder / name, text)
         (folder / name).chmod(0o644)  # data for everyone (the atomic temp file is 0600)
         paths.append(folder / name)
@@ -545,170 +655,73 @@ def default_dir() -> Path:
     return Path(str(resources.files("blank_traffic.vectors")))
 
 
+#: Largest vector file read (the shipped ones are under 2 MB).
+MAX_FILE_BYTES = 64 << 20
+
+
 def load(folder: str | Path | None = None) -> dict[str, dict[str, Any]]:
-    """Every vector file of ``folder`` (default: the shipped ones), by file name."""
+    """Every vector file of ``folder`` (default: the shipped ones), by file name; a file
+    that is missing, not JSON, or not a vector file is a one-line ModelError."""
     root = default_dir() if folder is None else Path(folder)
     out = {}
     for name in FILES:
         path = root / name
+        where = f"--vectors {root}: {name}"
+        fix = f"regenerate it with {COMMAND} --out DIR, or give the shipped vectors"
         if not path.is_file():
-            raise ModelError(f"--vectors {root}: {name} is missing; run {COMMAND} --out {root}")
-        out[name] = json.loads(path.read_text(encoding="utf-8"))
+            raise ModelError(f"{where} is missing; run {COMMAND} --out {root}")
+        if path.stat().st_size > MAX_FILE_BYTES:
+            raise ModelError(f"{where} is over {MAX_FILE_BYTES >> 20} MB; {fix}")
+        try:
+            doc = json.loads(path.read_text(encoding="utf-8"))
+        except (UnicodeDecodeError, ValueError, RecursionError) as err:
+            raise ModelError(f"{where} is not JSON ({str(err)[:80]}); {fix}") from None
+        problem = shape_problem(doc, name)
+        if problem:
+            raise ModelError(f"{where} is not a vector file: {problem}; {fix}")
+        out[name] = doc
     return out
+
+
+def shape_problem(doc: object, name: str) -> str:
+    """What keeps ``doc`` from being read as the vector file ``name`` ("" if nothing): the
+    structure the checker walks (vectors/schema.json says the rest)."""
+    if not isinstance(doc, dict):
+        return f"expected an object, got {type(doc).__name__}"
+    groups = doc.get("testGroups")
+    if not isinstance(groups, list):
+        return "no testGroups list"
+    boundaries = ("signed",) if name == "signed.json" else ("ring", "line")
+    for g, group in enumerate(groups):
+        if not isinstance(group, dict) or group.get("boundary") not in boundaries:
+            return f"testGroups[{g}] has no boundary {' or '.join(boundaries)}"
+        for key in ("a", "v"):
+            if not isinstance(group.get(key), str) or not RATIONAL.match(group[key]):
+                return f"testGroups[{g}].{key} is not a rational string"
+        tests = group.get("tests")
+        if not isinstance(tests, list):
+            return f"testGroups[{g}] has no tests list"
+        for t, test in enumerate(tests):
+            ok = (
+                isinstance(test, dict)
+                and type(test.get("tcId")) is int
+                and isinstance(test.get("input"), dict)
+                and isinstance(test["input"].get("x"), str)
+                and isinstance(test.get("expected"), dict)
+                and isinstance(test.get("flags"), list)
+            )
+            if not ok:
+                return f"testGroups[{g}].tests[{t}] lacks tcId, input.x, expected or flags"
+    return ""
+
+
+RATIONAL = re.compile(r"^-?[0-9]{1,30}(/[1-9][0-9]{0,29})?$")
 
 
 # --- the schema ---------------------------------------------------------------------------
 
 
 def schema() -> dict[str, Any]:
-    """JSON Schema (draft 2020-12) of the three vector files."""
-    rat = {"type": "string", "pattern": r"^-?(0|[1-9][0-9]*)(/[1-9][0-9]*)?$"}
-    token = r"(\.|0|[1-9][0-9]*(/[1-9][0-9]*)?|0/1)"
-    config = {"type": "string", "pattern": rf"^({token}( {token})*)?$"}
-    ptoken = r"-?[0-9]+:-?(0|[1-9][0-9]*)(/[1-9][0-9]*)?"
-    particles = {"type": "string", "pattern": rf"^({ptoken}( {ptoken})*)?$"}
-    jam = {"type": "array", "items": {"type": "integer"}, "minItems": 2, "maxItems": 2}
-    site_or_null = {"type": ["integer", "null"]}
-    tk = {
-        "type": "array",
-        "items": {
-            "type": "object",
-            "required": ["k", "x"],
-            "additionalProperties": False,
-            "properties": {"k": {"type": "integer", "minimum": 0}, "x": {"$ref": "#/$defs/X"}},
-        },
-    }
-    dyn_expected = {
-        "type": "object",
-        "required": ["T", "Tk", "jams", "travel"],
-        "additionalProperties": False,
-        "properties": {
-            "T": config,
-            "Tk": tk,
-            "jams": {"type": "array", "items": jam},
-            "travel": {
-                "type": "array",
-                "items": {
-                    "type": "object",
-                    "required": ["k", "L"],
-                    "additionalProperties": False,
-                    "properties": {
-                        "k": {"type": "integer"},
-                        "L": {"type": "array", "items": {"type": "integer", "minimum": 0}},
-                    },
-                },
-            },
-            "timeAverageVelocity": {"anyOf": [rat, {"type": "null"}]},
-            "density": rat,
-            "fundamentalDiagram": {"type": "array", "items": rat, "minItems": 1},
-            "weights": {
-                "type": "array",
-                "items": {
-                    "type": "array",
-                    "items": {"type": "integer"},
-                    "minItems": 3,
-                    "maxItems": 3,
-                },
-            },
-            "jamDetails": {
-                "type": "array",
-                "items": {
-                    "type": "object",
-                    "required": ["jam", "lifetime"],
-                    "additionalProperties": False,
-                    "properties": {
-                        "jam": jam,
-                        "lifetime": {"type": ["integer", "null"], "minimum": 1},
-                        "basinByDynamics": {"type": "array", "items": {"type": "integer"}},
-                        "basinCorrected": {"type": "integer"},
-                        "weightCorrected": {"type": "integer"},
-                        "basinPrinted": site_or_null,
-                        "weightPrinted": {"type": "integer"},
-                        "basinShifted": site_or_null,
-                        "weightShifted": {"type": "integer"},
-                    },
-                },
-            },
-        },
-    }
-    reading = {
-        "type": "object",
-        "required": ["T", "admissible"],
-        "additionalProperties": False,
-        "properties": {"T": particles, "admissible": {"type": "boolean"}, "Tk": tk},
-    }
-    signed_expected = {
-        "type": "object",
-        "required": ["literal", "figure"],
-        "additionalProperties": False,
-        "properties": {"literal": reading, "figure": reading},
-    }
-
-    def test_of(expected: dict[str, Any]) -> dict[str, Any]:
-        return {
-            "type": "object",
-            "required": ["tcId", "comment", "flags", "input", "expected"],
-            "additionalProperties": False,
-            "properties": {
-                "tcId": {"type": "integer", "minimum": 1},
-                "comment": {"type": "string"},
-                "flags": {"type": "array", "items": {"type": "string"}, "uniqueItems": True},
-                "input": {
-                    "type": "object",
-                    "required": ["x"],
-                    "additionalProperties": False,
-                    "properties": {"x": {"$ref": "#/$defs/X"}},
-                },
-                "expected": expected,
-            },
-        }
-
-    def file_of(boundaries: list[str], x: dict[str, Any], expected: dict[str, Any]):
-        return {
-            "type": "object",
-            "required": [
-                "model",
-                "version",
-                "generator",
-                "schema",
-                "numberOfTests",
-                "flags",
-                "testGroups",
-            ],
-            "properties": {
-                "model": {"type": "string"},
-                "version": {"type": "string"},
-                "generator": {"type": "string"},
-                "schema": {"const": SCHEMA},
-                "numberOfTests": {"type": "integer", "minimum": 0},
-                "notes": {"type": "string"},
-                "flags": {"type": "object", "additionalProperties": {"type": "string"}},
-                "testGroups": {
-                    "type": "array",
-                    "items": {
-                        "type": "object",
-                        "required": ["boundary", "a", "v", "tests"],
-                        "additionalProperties": False,
-                        "properties": {
-                            "boundary": {"enum": boundaries},
-                            "a": rat,
-                            "v": rat,
-                            "tests": {"type": "array", "items": test_of(expected)},
-                        },
-                    },
-                },
-            },
-        }
-
-    return {
-        "$schema": "https://json-schema.org/draft/2020-12/schema",
-        "$id": "https://github.com/blank-traffic/blank-traffic/vectors/schema.json",
-        "title": "blank-traffic conformance vectors",
-        "description": "ring.json and line.json: #/$defs/dynamics; signed.json: #/$defs/signed.",
-        "$defs": {
-            "X": {"anyOf": [config, particles]},
-            "dynamics": file_of(["ring", "line"], config, dyn_expected),
-            "signed": file_of(["signed"], particles, signed_expected),
-        },
-        "oneOf": [{"$ref": "#/$defs/dynamics"}, {"$ref": "#/$defs/signed"}],
-    }
+    """The JSON Schema (draft 2020-12) of the three vector files: vectors/schema.json,
+    kept by hand and versioned (its "version" is ``SCHEMA_VERSION``)."""
+    return json.loads((default_dir() / SCHEMA).read_text(encoding="utf-8"))

@@ -1,8 +1,10 @@
-"""The conformance vectors: valid by their schema, up to date with the spec, every flag
-and every example of the paper and witness of docs/ERRATA.md present."""
+"""The conformance vectors: valid by their hand-kept schema, up to date with the spec, ids
+stable when cases are added, removed or reordered, every flag and every example of the
+paper and witness of docs/ERRATA.md present."""
 
 from __future__ import annotations
 
+import copy
 import json
 from collections import Counter
 from fractions import Fraction
@@ -33,20 +35,67 @@ def all_tests(docs: dict[str, dict]):
                 yield name, group, test
 
 
-def test_checked_in_vectors_up_to_date(tmp_path: Path) -> None:
-    """As BLAKE3's test: regenerate from the spec and compare byte for byte."""
-    V.write(tmp_path)
-    for name in (*V.FILES, V.SCHEMA):
-        fresh = (tmp_path / name).read_text(encoding="utf-8")
+@pytest.fixture(scope="module")
+def built() -> dict:
+    """Every test as the generator builds it, before ids (the spec's work, done once)."""
+    return V.build_tests()
+
+
+def test_checked_in_vectors_up_to_date(built: dict, docs: dict[str, dict]) -> None:
+    """As BLAKE3's test: regenerate from the spec and compare byte for byte (the ids from
+    the checked-in files, as ``vectors generate --out vectors`` takes them)."""
+    fresh = V.render(copy.deepcopy(built), docs)
+    assert set(fresh) == set(V.FILES)  # schema.json is kept by hand, never generated
+    for name in V.FILES:
         checked_in = (VECTORS / name).read_text(encoding="utf-8")
-        assert fresh == checked_in, (
+        assert fresh[name] == checked_in, (
             f"vectors/{name} differs from what the spec generates; regenerate with: "
             "blank-traffic vectors generate --out vectors"
         )
 
 
+def ids_by_key(texts: dict[str, str]) -> dict[tuple, int]:
+    return {
+        (name, *key): tc
+        for name, text in texts.items()
+        for key, tc in V.registry_of(json.loads(text)).ids.items()
+    }
+
+
+def test_tcids_are_stable_when_a_case_is_added_removed_or_reordered(
+    built: dict, docs: dict[str, dict]
+) -> None:
+    """Issue 16's rule: a published tcId never changes.  Regenerate with one case added
+    (the input ``0 . . 1/2``, in a group that exists, at its front), one removed and a
+    group reordered: every other test keeps its id, the new one gets lastTcId + 1, and
+    the removed id is not given again."""
+    before = ids_by_key(V.render(copy.deepcopy(built), docs))
+    changed = copy.deepcopy(built)
+    half = Fraction(1, 2)
+    new = V.dynamics_test(spec.parse("0 . . 1/2", half), half, Fraction(1), "line")
+    assert ("line", "1/2", "1", new["input"]["x"]) not in V.registry_of(docs["line.json"]).ids
+    new |= {"comment": "added", "flags": []}
+    group = changed["line.json"][("line", "1/2", "1")]
+    group.insert(0, new)
+    removed = changed["ring.json"][("ring", "1", "1")].pop(3)
+    changed["ring.json"][("ring", "1/2", "1")].reverse()
+    after_docs = {n: json.loads(t) for n, t in V.render(changed, docs).items()}
+    after = ids_by_key({n: json.dumps(d) for n, d in after_docs.items()})
+    gone = ("ring.json", "ring", "1", "1", removed["input"]["x"])
+    added = ("line.json", "line", "1/2", "1", new["input"]["x"])
+    assert set(after) == set(before) - {gone} | {added}
+    assert all(after[key] == before[key] for key in before if key != gone)
+    assert after[added] == docs["line.json"]["lastTcId"] + 1
+    assert after_docs["line.json"]["lastTcId"] == after[added]
+    assert after_docs["ring.json"]["lastTcId"] == docs["ring.json"]["lastTcId"] >= before[gone]
+    # a fresh registry would number from 1: the stability comes from the published ids
+    fresh = ids_by_key(V.render(copy.deepcopy(changed), None))
+    assert any(fresh[key] != after[key] for key in after)
+
+
 def test_every_file_is_valid_by_the_schema(docs: dict[str, dict]) -> None:
     schema = json.loads((VECTORS / V.SCHEMA).read_text())
+    assert schema == V.schema() and schema["version"] == V.SCHEMA_VERSION
     jsonschema.Draft202012Validator.check_schema(schema)
     validator = jsonschema.Draft202012Validator(schema)
     for name, doc in docs.items():
@@ -55,16 +104,28 @@ def test_every_file_is_valid_by_the_schema(docs: dict[str, dict]) -> None:
     broken = json.loads(json.dumps(docs["ring.json"]))
     broken["testGroups"][0]["tests"][0]["expected"]["T"] = "0 1.5"
     assert not validator.is_valid(broken)  # the schema does reject a float token
+    spelled = json.loads(json.dumps(docs["ring.json"]))
+    spelled["testGroups"][0]["tests"][0]["input"]["x"] = "-1 0/1 2/4 ."
+    assert validator.is_valid(spelled)  # inputs may spell holes and fractions freely
+    for token in ("-1", "0/1", "1.5", "01"):
+        spelled["testGroups"][0]["tests"][0]["expected"]["T"] = f"0 {token}"
+        assert not validator.is_valid(spelled), token  # expected: '.', 0, p, p/q only
 
 
 def test_headers_count_and_describe(docs: dict[str, dict]) -> None:
     for name, doc in docs.items():
         tests = [t for g in doc["testGroups"] for t in g["tests"]]
         assert doc["numberOfTests"] == len(tests)
-        assert [t["tcId"] for t in tests] == list(range(1, len(tests) + 1))
+        ids = [t["tcId"] for t in tests]
+        assert len(set(ids)) == len(ids) and 1 <= min(ids) and max(ids) <= doc["lastTcId"]
+        for group in doc["testGroups"]:
+            assert [t["tcId"] for t in group["tests"]] == sorted(t["tcId"] for t in group["tests"])
         used = {f for t in tests for f in t["flags"]}
         assert set(doc["flags"]) == used, name
+        for flag, entry in doc["flags"].items():
+            assert entry == {"kind": F.KINDS[flag], "description": F.DESCRIPTIONS[flag]}
         assert V.COMMAND in doc["generator"] and doc["schema"] == V.SCHEMA
+        assert doc["schemaVersion"] == V.SCHEMA_VERSION
         keys = [(g["boundary"], g["a"], g["v"]) for g in doc["testGroups"]]
         assert len(keys) == len(set(keys)), f"{name}: a (boundary, a, v) group twice"
 
@@ -157,3 +218,32 @@ def test_the_predicates_can_fail() -> None:
     counts = Counter(f for _, _, t in all_tests(docs) for f in t["flags"])
     total = sum(doc["numberOfTests"] for doc in docs.values())
     assert all(counts[name] < total for name in F.PREDICATES)
+
+
+def test_flag_kinds() -> None:
+    assert {F.KINDS[f] for f in ("E1", "E12", "TheoremPrintedWrong")} == {F.ERRATUM}
+    assert {F.KINDS[f] for f in ("Fig2", "Fig4", "PaperExample")} == {F.KNOWN_ANSWER}
+    assert {F.KINDS[f] for f in ("RingWrap", "EmptyConfig", "WRoundsUp")} == {F.EDGE_CASE}
+
+
+def test_the_gaps_of_issue_20_are_closed(docs: dict[str, dict]) -> None:
+    """k = 0 is asked of every test (T^0 x = x, nobody travels), travel at k = 0, 1, 3, 10,
+    inputs spelled with -1, 0/1 and unreduced fractions, and rational a whose w = ceil(1/a)
+    is not floor(1/a) for w = 2 and 3 in many groups."""
+    for name, _, test in all_tests(docs):
+        exp = test["expected"]
+        if name == "signed.json":
+            assert exp["figure"]["Tk"][0]["k"] == 0
+            continue
+        k0 = [e["x"] for e in exp["Tk"] if e["k"] == 0]
+        assert k0 == [encode_config(decode_config(test["input"]["x"]))]
+        travel = {e["k"]: e["L"] for e in exp["travel"]}
+        assert set(travel) == {0, 1, 3, 10} and not any(travel[0])
+    inputs = " ".join(t["input"]["x"] for _, _, t in all_tests(docs)).split()
+    assert {"-1", "0/1", "2/4"} <= set(inputs)
+    widths = Counter(
+        spec.w(0, Fraction(g["a"]))
+        for name, g, t in all_tests(docs)
+        if name == "line.json" and t["expected"]["weights"] and "WRoundsUp" in t["flags"]
+    )
+    assert widths[2] >= 100 and widths[3] >= 100, widths
