@@ -20,13 +20,17 @@ from __future__ import annotations
 from collections.abc import Sequence
 from fractions import Fraction
 from math import floor
+from numbers import Integral
 
 from hypothesis import strategies as st
+from hypothesis.errors import InvalidArgument
 
-from blank_traffic.spec import HOLE, Config
+from blank_traffic.spec import HOLE, Config, ModelError
 from blank_traffic.spec.model import check_boundary
+from blank_traffic.spec.params import shown, to_fraction
 
 __all__ = [
+    "InvalidStrategyArgument",
     "accelerations",
     "admissible_configs",
     "max_velocities",
@@ -38,17 +42,75 @@ __all__ = [
 
 #: The velocities v of the paper's numerics and of the differential tests.
 MAX_VELOCITIES = (1, 2, 3, 4)
+#: Largest denominator and configuration size a strategy is asked for (beyond, drawing
+#: takes longer than Hypothesis's health checks allow).
+MAX_DENOMINATOR = 10**6
+MAX_SIZE = 10**4
+
+
+class InvalidStrategyArgument(InvalidArgument, ModelError):
+    """A bad argument of a strategy, refused when the strategy is made: Hypothesis's
+    convention (``InvalidArgument``) and the project's (``ModelError``) at once."""
+
+
+def _whole(value: object, name: str, least: int, most: int | None = None) -> int:
+    if isinstance(value, bool) or not isinstance(value, Integral):
+        raise InvalidStrategyArgument(
+            f"{name} must be a whole number >= {least}, got {shown(value)}"
+        )
+    number = int(value)
+    if number < least or (most is not None and number > most):
+        bound = f" >= {least}" if most is None else f" from {least} to {most}"
+        raise InvalidStrategyArgument(f"{name} must be a whole number{bound}, got {number}")
+    return number
+
+
+def _rational(value: object, name: str, strict: bool = False) -> Fraction:
+    """A rational >= 0 (> 0 when ``strict``) read by the spec's rules."""
+    try:
+        number = to_fraction(value, name)
+    except ModelError as err:
+        raise InvalidStrategyArgument(str(err)) from None
+    if number < 0 or (strict and number == 0):
+        raise InvalidStrategyArgument(
+            f"{name} must be a rational {'> 0' if strict else '>= 0'}, got {number}; e.g. 1/2 or 3"
+        )
+    return number
+
+
+def _boundary(boundary: object) -> str:
+    try:
+        return check_boundary(boundary)
+    except ModelError as err:
+        raise InvalidStrategyArgument(str(err)) from None
+
+
+def _sizes(min_size: object, max_size: object) -> tuple[int, int]:
+    low = _whole(min_size, "min_size", 0, MAX_SIZE)
+    high = _whole(max_size, "max_size", 0, MAX_SIZE)
+    if low > high:
+        raise InvalidStrategyArgument(
+            f"min_size {low} > max_size {high}; give min_size <= max_size"
+        )
+    return low, high
 
 
 def rationals(
     max_value: Fraction | int, max_denominator: int = 12, positive: bool = False
 ) -> st.SearchStrategy[Fraction]:
     """Fractions n/d with 1 <= d <= ``max_denominator`` in [0, max_value], or in
-    (0, max_value] when ``positive`` (then max_value >= 1/max_denominator is needed)."""
-    top = Fraction(max_value)
+    (0, max_value] when ``positive`` (then max_value >= 1/max_denominator is needed).
+    Bad arguments: ``InvalidStrategyArgument`` (an ``InvalidArgument``) with the fix."""
+    top = _rational(max_value, "max_value")
+    max_denominator = _whole(max_denominator, "max_denominator", 1, MAX_DENOMINATOR)
+    if not isinstance(positive, bool):
+        raise InvalidStrategyArgument(f"positive must be True or False, got {shown(positive)}")
     least = 1 if positive else 0
-    if max_denominator < 1 or top < 0 or top * max_denominator < least:
-        raise ValueError(f"no rational n/d with d <= {max_denominator} lies in the range")
+    if top * max_denominator < least:
+        raise InvalidStrategyArgument(
+            f"no rational n/d > 0 with d <= {max_denominator} lies in (0, {top}]; give "
+            f"max_value >= 1/{max_denominator} or a larger max_denominator"
+        )
 
     @st.composite
     def build(draw: st.DrawFn) -> Fraction:
@@ -62,6 +124,7 @@ def rationals(
 def accelerations(max_value: int = 3, max_denominator: int = 12) -> st.SearchStrategy[Fraction]:
     """The acceleration a > 0 (e:maps): rationals up to ``max_value`` (a > 1 included) with
     denominators up to ``max_denominator``, and the paper's favourites 1/2, 1/3, 1."""
+    _rational(max_value, "max_value", strict=True)
     return st.one_of(
         st.sampled_from([Fraction(1, 2), Fraction(1, 3), Fraction(1)]),
         rationals(max_value, max_denominator, positive=True),
@@ -71,8 +134,12 @@ def accelerations(max_value: int = 3, max_denominator: int = 12) -> st.SearchStr
 def max_velocities(
     values: Sequence[int | Fraction] = MAX_VELOCITIES,
 ) -> st.SearchStrategy[Fraction]:
-    """The maximal velocity v, one of ``values`` (default 1, 2, 3, 4)."""
-    return st.sampled_from([Fraction(value) for value in values])
+    """The maximal velocity v, one of ``values`` (default 1, 2, 3, 4), each > 0."""
+    if isinstance(values, (str, bytes)) or not isinstance(values, Sequence) or not values:
+        raise InvalidStrategyArgument(
+            f"values must be a nonempty sequence of velocities v > 0, got {shown(values)}"
+        )
+    return st.sampled_from([_rational(value, "a value of v", strict=True) for value in values])
 
 
 def velocities(
@@ -81,6 +148,9 @@ def velocities(
     """An admissible velocity x of a particle whose next particle is ``room`` sites ahead
     (None: no next particle): 0 <= x <= v and x < room (e:adm-pos).  Draws 0, multiples
     of a, the largest value allowed, and other rationals with small denominators."""
+    a, v = _rational(a, "a", strict=True), _rational(v, "v", strict=True)
+    if room is not None:
+        room = _whole(room, "room", 1)
     top = v if room is None else min(v, Fraction(room))
     strict = room is not None and room <= v
 
@@ -106,7 +176,10 @@ def admissible_configs(
     """An admissible configuration (e:adm-pos) for ``boundary`` "ring" or "line" of
     ``min_size``..``max_size`` sites; the density varies from empty to full.  A boundary
     other than "ring" or "line" is refused here, when the strategy is made."""
-    check_boundary(boundary)
+    a, v = _rational(a, "a", strict=True), _rational(v, "v", strict=True)
+    boundary = _boundary(boundary)
+    min_size, max_size = _sizes(min_size, max_size)
+    max_denominator = _whole(max_denominator, "max_denominator", 1, MAX_DENOMINATOR)
     return _admissible_configs(a, v, boundary, min_size, max_size, max_denominator)
 
 
@@ -146,7 +219,10 @@ def model_inputs(
     """(x, a, v): a random acceleration (a > 1 included, denominators up to
     ``max_denominator``), v from ``v_values`` and an admissible x for them.  A boundary
     other than "ring" or "line" is refused here, when the strategy is made."""
-    check_boundary(boundary)
+    boundary = _boundary(boundary)
+    min_size, max_size = _sizes(min_size, max_size)
+    max_denominator = _whole(max_denominator, "max_denominator", 1, MAX_DENOMINATOR)
+    max_velocities(v_values)  # checks them
     return _model_inputs(boundary, min_size, max_size, max_denominator, v_values)
 
 
@@ -167,8 +243,28 @@ def _model_inputs(
     return x, a, v
 
 
-@st.composite
 def ring_batches(
+    min_rings: int = 1,
+    max_rings: int = 8,
+    min_size: int = 1,
+    max_size: int = 16,
+    max_denominator: int = 12,
+) -> st.SearchStrategy[tuple[list[Config], Fraction, Fraction]]:
+    """(configs, a, v): ``min_rings``..``max_rings`` admissible rings of one length;
+    arguments checked when the strategy is made."""
+    low = _whole(min_rings, "min_rings", 1, MAX_SIZE)
+    high = _whole(max_rings, "max_rings", 1, MAX_SIZE)
+    if low > high:
+        raise InvalidStrategyArgument(f"min_rings {low} > max_rings {high}; give min <= max")
+    sizes = _sizes(min_size, max_size)
+    if sizes[0] < 1:
+        raise InvalidStrategyArgument("min_size must be >= 1 for a batch of rings, got 0")
+    denominator = _whole(max_denominator, "max_denominator", 1, MAX_DENOMINATOR)
+    return _ring_batches(low, high, *sizes, denominator)
+
+
+@st.composite
+def _ring_batches(
     draw: st.DrawFn,
     min_rings: int = 1,
     max_rings: int = 8,
