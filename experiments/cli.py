@@ -328,14 +328,17 @@ def register_hysteresis(parser: argparse.ArgumentParser) -> None:
         "gentle: add in the middle of the longest run of holes (ties: the smallest first "
         "site) with the velocity min{v, room} the map A would give, cap the particle "
         "behind as A would; remove the leader of the longest jam (ties: the smallest first "
-        "site), else the particle at the smallest site. random: add at a uniformly random "
+        "site), else the particle at the smallest site. maximal: add in the longest run "
+        "of holes leaving the particle behind exactly [v] holes (the upper branch as far "
+        "as single insertions can follow it, L/(v + 1)), remove as gentle. "
+        "random: add at a uniformly random "
         "hole with velocity 0 (capping the particle behind), remove a uniformly random "
         "particle."
     )
     parser.add_argument("--a", help="acceleration a (default 1/2)")
     parser.add_argument("--v", help="maximal velocity v (default 1)")
     parser.add_argument("--length", type=count("--length"), help="ring length L (default 1000)")
-    parser.add_argument("--protocol", help="gentle or random (default gentle)")
+    parser.add_argument("--protocol", help="gentle, maximal or random (default gentle)")
     parser.add_argument(
         "--seed", type=count("--seed", 0), help="seed of the random protocol (default 0)"
     )

@@ -15,6 +15,15 @@ Protocols (the tie-breaking is part of the definition):
   min{x, i - i_- - 1}, as A would cap it.  Remove: the leader (rightmost site) of the
   longest jam ((e:jam-def1)-(e:jam-def2), ``spec.jams`` on the ring; ties: the jam whose
   first site is the smallest); if there is no jam, the particle at the smallest site.
+- ``maximal``.  Add: the longest run of holes (ties as gentle), at the site s + min{k, g - 1}
+  of a run of g holes from site s, k = [v]: the particle behind keeps exactly the k holes a
+  particle at velocity v needs (e:adm-pos), the new one takes the rest, with the velocity
+  min{v, i_+ - i - 1} that A would give; on the empty ring at site 0.  Remove: as gentle.
+  From the free flow this keeps every run but one at exactly k holes, so each insertion
+  into the long run (g >= 2k + 1) is again a free flow (every particle at v with k holes
+  ahead, V = v, transient 0), up to M = [L / (k + 1)] particles; no ring with more than
+  L/(v + 1) particles has V = v (docs/RING-LAWS.md, Law 1 and its v > 1 part), so no rule
+  of single insertions follows the upper branch further.
 - ``random``.  Add: at a hole drawn uniformly (``random.Random(seed).choice`` of the holes
   in increasing order) with velocity 0, capping the particle behind as above.  Remove: a
   particle drawn uniformly (``randrange(N)`` over the particles in increasing site order).
@@ -36,7 +45,7 @@ from blank_traffic.progress import Progress
 
 from .common import KINDS, branch, critical, frac, parameters
 
-PROTOCOLS = ("gentle", "random")
+PROTOCOLS = ("gentle", "maximal", "random")
 #: Rings up to this length record each configuration before it is run (``start``).
 REPLAY_LENGTH = 64
 #: One job: (a, v, L, protocol, seed).
@@ -45,7 +54,7 @@ Job = tuple[str, str, int, str, int]
 
 def check_protocol(name: str) -> str:
     if name not in PROTOCOLS:
-        raise ModelError(f"--protocol: unknown protocol {name!r}; use gentle or random")
+        raise ModelError(f"--protocol: unknown protocol {name!r}; use gentle, maximal or random")
     return name
 
 
@@ -140,6 +149,29 @@ class Sweep:
         room = self.length - 1 if n == 0 else run - 1 - (run - 1) // 2
         self.insert(site, min(self.vq, room * self.q))
 
+    def longest_run(self) -> tuple[int, int]:
+        """(first site, length) of the longest run of holes (ties: the smallest first site);
+        on the empty ring (0, L)."""
+        import numpy as np
+
+        if len(self.sites) == 0:
+            return 0, self.length
+        gaps = (np.roll(self.sites, -1) - self.sites - 1) % self.length
+        firsts = (self.sites + 1) % self.length
+        longest = np.flatnonzero(gaps == gaps.max())
+        best = int(longest[np.argmin(firsts[longest])])
+        return int(firsts[best]), int(gaps[best])
+
+    def add_maximal(self) -> None:
+        """The maximal protocol's insertion (module docstring): k = [v] holes left to the
+        particle behind, the rest to the new particle, velocity as A would give."""
+        start, run = self.longest_run()
+        if len(self.sites) == 0:
+            self.insert(0, min(self.vq, (self.length - 1) * self.q))
+            return
+        keep = min(self.vq // self.q, run - 1)
+        self.insert((start + keep) % self.length, min(self.vq, (run - 1 - keep) * self.q))
+
     def add_random(self, rng: random.Random) -> None:
         import numpy as np
 
@@ -204,10 +236,13 @@ def loop(job: Job) -> dict[str, Any]:
     rng = random.Random(seed)
     up, down = [], []
     for _ in range(length - 1):
-        state.add_gentle() if protocol == "gentle" else state.add_random(rng)
+        if protocol == "random":
+            state.add_random(rng)
+        else:
+            state.add_maximal() if protocol == "maximal" else state.add_gentle()
         up.append(state.settle())
     for _ in range(length - 2):
-        state.remove_gentle() if protocol == "gentle" else state.remove_random(rng)
+        state.remove_random(rng) if protocol == "random" else state.remove_gentle()
         down.append(state.settle())
     leave = next((r["density"] for r in up if Fraction(r["V"]) < v), None)
     back = next((r["density"] for r in down if Fraction(r["V"]) == v), None)
