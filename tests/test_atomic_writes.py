@@ -181,3 +181,252 @@ def test_prove_json_killed_leaves_the_old_or_the_new_report(tmp_path: Path) -> N
         content = target.read_text()
         assert content == OLD or json.loads(content), "a torn report"
         assert leftovers(tmp_path, target.name) == []
+
+
+# --- the writer rules (issue 17, item 1; docs/DESIGN.md, Outputs) --------------------------
+#
+# Every fault is made in a temporary folder: a private character device is made with
+# os.mknod (as root; skipped otherwise), never a real /dev path; standard output is tested
+# through "-" in-process and through /dev/stdout in a child whose stdout is a pipe.
+
+import socket  # noqa: E402
+import stat  # noqa: E402
+import threading  # noqa: E402
+
+ROOT = os.geteuid() == 0
+needs_root = pytest.mark.skipif(not ROOT, reason="os.mknod of a device needs root")
+
+
+def _device(folder: Path, name: str, major: int, minor: int, kind: int = stat.S_IFCHR) -> Path:
+    path = folder / name
+    os.mknod(path, 0o666 | kind, os.makedev(major, minor))
+    return path
+
+
+def test_a_regular_file_is_replaced_whole(tmp_path: Path) -> None:
+    target = tmp_path / "out.json"
+    target.write_text(OLD)
+    target.chmod(0o640)
+    output.write_json(target, {"new": True})
+    assert json.loads(target.read_text()) == {"new": True}
+    assert stat.S_IMODE(target.stat().st_mode) == 0o640  # the mode of the file replaced
+    assert os.listdir(tmp_path) == ["out.json"]
+
+
+def test_through_a_symlink_the_target_is_replaced_and_the_link_kept(tmp_path: Path) -> None:
+    (tmp_path / "data").mkdir()
+    real = tmp_path / "data" / "real.json"
+    real.write_text(OLD)
+    link = tmp_path / "link.json"
+    link.symlink_to(real)
+    output.write_json(link, {"new": True})
+    assert link.is_symlink() and os.readlink(link) == str(real)
+    assert json.loads(real.read_text()) == {"new": True}
+    assert sorted(os.listdir(tmp_path / "data")) == ["real.json"]  # the temporary beside it
+    dangling = tmp_path / "dangling.json"
+    dangling.symlink_to(tmp_path / "data" / "new.json")
+    output.write_json(dangling, [1])
+    assert dangling.is_symlink() and json.loads((tmp_path / "data" / "new.json").read_text()) == [1]
+
+
+def test_a_fifo_is_written_in_place(tmp_path: Path) -> None:
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    got: list[bytes] = []
+    reader = threading.Thread(target=lambda: got.append(fifo.read_bytes()))
+    reader.start()
+    output.check_writable(fifo, "--json")
+    output.write_json(fifo, {"through": "the fifo"})
+    reader.join(timeout=30)
+    assert stat.S_ISFIFO(fifo.stat().st_mode), "the FIFO was replaced by a file"
+    assert json.loads(got[0]) == {"through": "the fifo"}
+    assert os.listdir(tmp_path) == ["pipe"]
+
+
+def test_a_socket_is_written_in_place(tmp_path: Path) -> None:
+    path = tmp_path / "sock"
+    server = socket.socket(socket.AF_UNIX)
+    server.bind(str(path))
+    server.listen(1)
+    got: list[bytes] = []
+
+    def serve() -> None:
+        conn, _ = server.accept()
+        with conn:
+            chunks = []
+            while chunk := conn.recv(65536):
+                chunks.append(chunk)
+            got.append(b"".join(chunks))
+
+    thread = threading.Thread(target=serve)
+    thread.start()
+    output.write_json(path, {"through": "the socket"})
+    thread.join(timeout=30)
+    server.close()
+    assert stat.S_ISSOCK(path.stat().st_mode)
+    assert json.loads(got[0]) == {"through": "the socket"}
+
+
+@needs_root
+def test_a_character_device_is_written_in_place(tmp_path: Path) -> None:
+    null = _device(tmp_path, "null", 1, 3)  # the device of /dev/null, made privately here
+    output.check_writable(null, "--json")
+    output.write_json(null, {"into": "the device"})
+    assert stat.S_ISCHR(null.stat().st_mode), "the device was replaced by a file"
+    assert os.listdir(tmp_path) == ["null"]
+
+
+@needs_root
+def test_a_full_device_fails_with_no_space_left(tmp_path: Path) -> None:
+    full = _device(tmp_path, "full", 1, 7)  # the device of /dev/full
+    output.check_writable(full, "--json")  # writable: the failure comes with the data
+    with pytest.raises(ModelError, match="No space left on device"):
+        output.write_json(full, {"too": "much"})
+    assert stat.S_ISCHR(full.stat().st_mode)
+    assert os.listdir(tmp_path) == ["full"]
+
+
+@needs_root
+def test_the_cli_on_a_full_device_is_one_line_and_status_2(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from blank_traffic.cli import main
+
+    full = _device(tmp_path, "full", 1, 7)
+    code = main(["fd", "--length", "6", "--densities", "1/3", "--json", str(full)])
+    err = capsys.readouterr().err
+    assert code == 2 and err.count("\n") == 1 and "No space left on device" in err
+    assert stat.S_ISCHR(full.stat().st_mode)
+
+
+@needs_root
+def test_a_block_device_is_refused_unopened(tmp_path: Path) -> None:
+    block = _device(tmp_path, "disk", 7, 0, stat.S_IFBLK)
+    with pytest.raises(ModelError, match="block device"):
+        output.check_writable(block, "--json")
+    with pytest.raises(ModelError, match="block device"):
+        output.write_json(block, {})
+    assert stat.S_ISBLK(block.stat().st_mode)
+
+
+def test_a_folder_is_refused_before_any_work(tmp_path: Path) -> None:
+    with pytest.raises(ModelError, match="is a folder"):
+        output.check_writable(tmp_path, "--json")
+    with pytest.raises(ModelError, match="is a folder"):
+        output.write_json(tmp_path, {})
+    with pytest.raises(ModelError, match="does not exist"):
+        output.check_writable(tmp_path / "missing" / "x.json", "--json")
+    with pytest.raises(ModelError, match="empty"):
+        output.check_writable("", "--json")
+
+
+UNWRITABLE = r"""
+import os, sys
+from blank_traffic import output
+from blank_traffic.spec import ModelError
+os.setgid(65534); os.setuid(65534)
+try:
+    output.check_writable(sys.argv[1], "--json")
+except ModelError as err:
+    print(err)
+"""
+
+
+def test_an_unwritable_folder_is_refused(tmp_path: Path) -> None:
+    import tempfile
+
+    # a folder nobody can reach (pytest's own tmp_path is private to its user)
+    base = Path(tempfile.mkdtemp(prefix="bt-ro-", dir=tmp_path if not ROOT else None))
+    base.chmod(0o755)
+    folder = base / "ro"
+    folder.mkdir()
+    folder.chmod(0o555)
+    if not ROOT:
+        with pytest.raises(ModelError, match="not writable"):
+            output.check_writable(folder / "x.json", "--json")
+        return
+    # root passes every permission check: the check runs as nobody in a child
+    done = subprocess.run(
+        [sys.executable, "-c", UNWRITABLE, str(folder / "x.json")],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    if "Permission denied" in done.stderr and "blank_traffic" in done.stderr:
+        pytest.skip("nobody cannot read the installed package here")
+    try:
+        assert "is not writable" in done.stdout, (done.stdout, done.stderr)
+        assert os.listdir(folder) == []
+    finally:
+        folder.chmod(0o755)
+        folder.rmdir()
+        base.rmdir()
+
+
+def test_dash_writes_to_stdout_and_the_prints_go_to_stderr(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from blank_traffic.cli import main
+
+    assert main(["fd", "--length", "6", "--densities", "1/3", "--json", "-"]) == 0
+    out, err = capsys.readouterr()
+    assert json.loads(out)["kind"] == "blank-traffic fd"  # stdout holds the JSON alone
+    assert err.startswith("fd: a = 1/2")
+    assert os.listdir(tmp_path) == []
+
+
+def test_dev_stdout_into_a_pipe_reaches_the_reader(tmp_path: Path) -> None:
+    """/dev/stdout of a child whose stdout is a pipe (what `| jq .` gives): the JSON
+    arrives on the pipe; /dev/stdout is not touched (it is the child's own name)."""
+    done = subprocess.run(
+        [sys.executable, "-m", "blank_traffic", "prove", "num-part", "--json", "/dev/stdout"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=tmp_path,
+    )
+    if "z3" in done.stderr and done.returncode == 2:
+        pytest.skip("prove needs z3")
+    assert done.returncode == 0, done.stderr
+    assert "checks" in json.loads(done.stdout)
+    assert "num-part" in done.stderr  # the table went to stderr
+    assert os.listdir(tmp_path) == []
+
+
+def test_two_outputs_on_one_path_are_refused_before_the_run(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from blank_traffic.cli import main
+
+    real = tmp_path / "x.png"
+    (tmp_path / "alias.png").symlink_to(real)
+    real.write_text(OLD)
+    os.link(real, tmp_path / "hard.png")
+    for second in (real, tmp_path / "alias.png", tmp_path / "hard.png"):
+        argv = ["fd", "--length", "6", "--json", str(real), "--png", str(second)]
+        assert main(argv) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and "name the same path" in err
+    assert main(["prove", "num-part", "--json", "-", "--json", "/dev/stdout"]) in (0, 2)
+    capsys.readouterr()
+    assert main(["fd", "--length", "6", "--json", "-", "--svg", "/dev/stdout"]) == 2
+    assert "must end in .svg" in capsys.readouterr().err  # stdout has no suffix
+    assert real.read_text() == OLD
+
+
+@pytest.mark.parametrize("name", ["pic.jpg", "noext", "pic.svg", "pic.png.txt", "-"])
+def test_a_pictures_suffix_is_checked_before_the_run(
+    name: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from blank_traffic.cli import main
+
+    for argv in (
+        ["fd", "--length", "6", "--png", name],
+        ["simulate", "01..1.", "--a", "1/2", "--png", name],
+        ["atlas", "--max-length", "3", "--png", name],
+    ):
+        os.chdir(tmp_path)
+        assert main(argv) == 2, argv
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and "must end in .png" in err
+    assert os.listdir(tmp_path) == []
