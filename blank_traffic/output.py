@@ -75,14 +75,27 @@ def is_stdout(path: str | os.PathLike[str]) -> bool:
     return os.fspath(path) in STDOUT_NAMES
 
 
+def path_name(path: object, option: str = "output") -> str:
+    """``path`` as a nonempty str (a str or an os.PathLike of one), or a ModelError."""
+    try:
+        name = os.fspath(path)  # type: ignore[call-overload]
+    except TypeError:
+        name = None
+    if not isinstance(name, str):
+        raise ModelError(f"{option} must be a file name (a str), got {type(path).__name__}")
+    if not name.strip():  # Path("") is the current folder
+        raise ModelError(f"{option} is empty; give the name of the file to write, or - for stdout")
+    if "\0" in name:
+        raise ModelError(f"{option}: a file name cannot hold a NUL character")
+    return name
+
+
 def kind_of(path: str | os.PathLike[str], option: str = "output") -> str:
     """What writing ``path`` means: "stdout", "stream" (a character device, a FIFO, an
     open file of the process: written in place), "socket" (a Unix socket: connected to),
     or "file" (a regular file or a new path: written atomically).  A folder, a block
     device and an empty name are refused (ModelError naming ``option``)."""
-    name = os.fspath(path)
-    if not isinstance(name, str) or not name.strip():  # Path("") is the current folder
-        raise ModelError(f"{option} is empty; give the name of the file to write, or - for stdout")
+    name = path_name(path, option)
     if name in STDOUT_NAMES:
         return "stdout"
     if name in _FD_NAMES or name.startswith(_FD_PREFIXES):
@@ -110,7 +123,7 @@ def check_writable(path: str | os.PathLike[str], option: str) -> None:
     """Refuse, before any work, an empty name, a folder, a block device, or a path whose
     folder is missing or not writable (the writer rules: the module docstring)."""
     kind = kind_of(path, option)
-    name = os.fspath(path)
+    name = path_name(path, option)
     if kind == "stdout":
         return
     if kind in ("stream", "socket"):
@@ -242,7 +255,7 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[str]:
     error it is delivered by the writer rules: renamed onto a regular file (or the target
     of a symbolic link), so the file is the old one or the complete new one; copied into a
     device, FIFO, socket or stdout.  On an error it is removed and nothing is delivered."""
-    name = os.fspath(path)
+    name = path_name(path)
     kind = kind_of(name, "output")
     if kind == "file":
         target = Path(os.path.realpath(name))

@@ -203,9 +203,13 @@ def atlas_experiment(
     from blank_traffic.output import provenance
     from blank_traffic.sweep import sweep
 
+    from .cli import MAX_WORK, atlas_work, check_work
+
     acc, vmax = parameters(a, v)
     check_atlas(acc, vmax, max_length)
     max_length = int(max_length)
+    need = atlas_work(acc, vmax, max_length, MAX_WORK)  # the CLI's default limit
+    check_work(need, f"atlas up to {max_length} sites", MAX_WORK, at_least=True)
     _, q, _, _ = units(acc, vmax)
     jobs: list[Job] = []
     for length in range(1, max_length + 1):

@@ -90,6 +90,15 @@ def check_length(length: object, least: int = 2, name: str = "--length") -> int:
     return whole(length, name, least)
 
 
+def check_seeds(seeds: object) -> list[int]:
+    """A nonempty list of seeds, each a whole number >= 0."""
+    from blank_traffic.spec.params import whole
+
+    if isinstance(seeds, (str, bytes)) or not isinstance(seeds, (list, tuple)) or not seeds:
+        raise ModelError(f"seeds must be a nonempty list of whole numbers >= 0, got {seeds!r:.40}")
+    return [whole(s, "a seed", 0) for s in seeds]
+
+
 def lower_branch(rho: Fraction, a: Fraction, v: Fraction) -> Fraction:
     """The lower branch of (e:00): min{v, (1/rho - 1)/w}."""
     return min(v, (1 / rho - 1) / w(0, a))

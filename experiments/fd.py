@@ -187,6 +187,10 @@ def fundamental_diagram_experiment(
     if isinstance(starts, str) or not isinstance(starts, (list, tuple)) or not starts:
         raise ModelError(f"starts must be a nonempty list of {', '.join(FAMILIES)}")
     starts = check_starts(",".join(str(s) for s in starts), vmax)
+    from .cli import MAX_WORK, check_work, ring_work
+
+    rings = len(densities) * sum(seeds if s in RANDOM_FAMILIES else 1 for s in starts)
+    check_work(rings * ring_work(length, acc, vmax), f"fd: {rings} rings", MAX_WORK)
     jobs, skipped = jobs_for(acc, vmax, length, densities, starts, seeds, seed0)
     points = sweep(point, jobs, scheduler, label="fd")
     return {

@@ -268,11 +268,15 @@ def hysteresis_experiment(
     from blank_traffic.output import provenance
     from blank_traffic.sweep import sweep
 
+    from .cli import MAX_WORK, check_work, ring_work
+    from .common import check_length, check_seeds
+
     acc, vmax = parameters(a, v)
     check_protocol(protocol)
-    if length < 3:
-        raise ModelError(f"--length must be at least 3 for a loop up and down, got {length}")
-    runs = seeds if protocol == "random" else seeds[:1]
+    length = check_length(length, 3, "--length (at least 3 for a loop up and down)")
+    runs = check_seeds(seeds) if protocol == "random" else check_seeds(seeds)[:1]
+    rings = len(runs) * (2 * length - 3)  # the API's work limit is the CLI's default
+    check_work(rings * ring_work(length, acc, vmax), f"{len(runs)} loops", MAX_WORK)
     jobs: list[Job] = [(frac(acc), frac(vmax), length, protocol, s) for s in runs]
     loops = sweep(loop, jobs, scheduler, label="hysteresis")
     return {
