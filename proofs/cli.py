@@ -226,10 +226,26 @@ def check_labels() -> tuple[list[tuple[str, str]], str]:
     return [(e["check"], e["label"]) for e in entries], note
 
 
+def refuse_ignored(args: argparse.Namespace) -> None:
+    """Options that would be silently ignored beside others, refused in one line (issue
+    17, item 8)."""
+    pairs = [
+        (args.list, "--list", [("ids", args.ids), ("--json", args.json), ("--quiet", args.quiet)]),
+        (args.write_manifest, "--write-manifest", [("--json", args.json)]),
+    ]
+    for active, name, others in pairs:
+        extra = [option for option, value in others if value]
+        if active and extra:
+            raise ModelError(f"{name} ignores {', '.join(extra)}; drop them, or drop {name}")
+    if args.search_only and not args.write_manifest:
+        raise ModelError("--search-only goes with --write-manifest; add it, or drop --search-only")
+
+
 def cmd_prove(args: argparse.Namespace) -> int:
     from blank_traffic.output import check_writable, provenance, write_json
 
     timeout = check_timeout(args.timeout)
+    refuse_ignored(args)
     if args.json is not None:
         check_writable(args.json, "--json")
     if args.list:
