@@ -62,3 +62,55 @@ def test_longest_jam_leader_examples(text: str, leader: int | None) -> None:
     assert spec_leader(x) == leader
     sites, vel, q = arrays(x)
     assert longest_jam_leader(sites, vel, q, len(x)) == leader
+
+
+# --- the maximal protocol (issue 18, section 4) ----------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("a", "v", "length"),
+    [("1/2", "1", 20), ("1/2", "1", 23), ("1/3", "1", 22), ("1/2", "2", 25), ("1/4", "3", 26)],
+)
+def test_maximal_follows_the_upper_branch_as_far_as_any_rule_can(a: str, v: str, length: int):
+    """Going up, the maximal protocol keeps V = v with transient 0 for every M <= L/(v + 1)
+    and leaves at [L/(v + 1)] + 1, the first M at which no ring has V = v (ring-fd,
+    ring-atlas); coming down it returns at the largest M with no lower-branch ring."""
+    from math import ceil
+
+    from blank_traffic.experiments.hysteresis import loop
+    from blank_traffic.search.ring_laws import atlas_ring, fd_ring, return_count
+
+    record = loop((a, v, length, "maximal", 0))
+    vmax, acc = int(v), Fraction(a)
+    top = length // (vmax + 1)
+    up = record["up"]
+    assert all(Fraction(r["V"]) == vmax and r["transient"] == 0 for r in up[:top])
+    assert Fraction(up[top]["V"]) < vmax and up[top]["particles"] == top + 1
+    for r in up + record["down"]:  # every V recorded is a value of the finite-L diagram
+        m = r["particles"]
+        allowed = fd_ring(length, m, acc) if vmax == 1 else atlas_ring(length, m, acc, vmax)
+        assert Fraction(r["V"]) in allowed
+    if vmax == 1:
+        assert record["return_down"] == str(Fraction(return_count(length, acc), length))
+        assert return_count(length, acc) == (length + ceil(1 / acc) - 1) // (ceil(1 / acc) + 1)
+
+
+def test_gentle_downward_transients_follow_the_ring_law() -> None:
+    """Coming down, the gentle loop's transient after each removal (v = 1): L - M above the
+    return count M_r, w M_r at M_r (0 when L = 1 mod w + 1), 0 below (found on L = 4..79 for
+    a = 1/2, 1/3, 1/4, 2/3; here L = 20..25 at a = 1/2 and 1/4)."""
+    from math import ceil
+
+    from blank_traffic.experiments.hysteresis import loop
+    from blank_traffic.search.ring_laws import return_count
+
+    for a in (Fraction(1, 2), Fraction(1, 4)):
+        w = ceil(1 / a)
+        for length in range(20, 26):
+            back = return_count(length, a)
+            for r in loop((str(a), "1", length, "gentle", 0))["down"]:
+                m = r["particles"]
+                want = length - m if m > back else 0
+                if m == back:
+                    want = 0 if length % (w + 1) == 1 else w * m
+                assert r["transient"] == want, (a, length, m)
