@@ -121,6 +121,12 @@ def loop_small() -> dict[str, Any]:
     return hysteresis_experiment(HALF, 1, 60, "gentle", [0])
 
 
+def loop_maximal_small() -> dict[str, Any]:
+    from .hysteresis import hysteresis_experiment
+
+    return hysteresis_experiment(HALF, 1, 60, "maximal", [0])
+
+
 def atlas_small() -> dict[str, Any]:
     from .atlas import atlas_experiment
 
@@ -136,6 +142,7 @@ FIGURES: dict[str, Callable[[], dict[str, Any]]] = {
     "jam-growth": jam_growth,
     "fd": fd_small,
     "loop": loop_small,
+    "loop-maximal": loop_maximal_small,
     "atlas": atlas_small,
 }
 
@@ -158,10 +165,83 @@ def draw(name: str, data: dict[str, Any], path: str) -> None:
         plot.basin_figure(data, path)
     elif name == "fd":
         plot.fd_figure(data, path)
-    elif name == "loop":
+    elif name in ("loop", "loop-maximal"):
         plot.loop_figure(data, path)
     elif name == "atlas":
         plot.atlas_figure(data, path)
+
+
+# --- the headline picture: the maximal loops at L = 1000 (docs/HYSTERESIS.md, section 2) ---
+
+#: (a, L, v values) of the headline picture.
+HEADLINE = ("1/2", 1000, (1, 2, 3))
+
+
+def finite_diagram(a: Fraction, v: int, length: int) -> list[list[str]]:
+    """Every (rho, V) of the finite-L fundamental diagram (ring-fd for v = 1, ring-atlas
+    for v > 1: conjectures checked on small rings, docs/RING-LAWS.md), as "p/q" pairs."""
+    from blank_traffic.search.ring_laws import atlas_ring, fd_ring
+
+    out: list[list[str]] = []
+    for m in range(1, length + 1):
+        values = fd_ring(length, m, a) if v == 1 else atlas_ring(length, m, a, v)
+        out.extend([frac(Fraction(m, length)), frac(x)] for x in sorted(values))
+    return out
+
+
+def maximal_loops(a: str = HEADLINE[0], length: int = HEADLINE[1]) -> dict[str, Any]:
+    """The maximal loop for each v of ``HEADLINE``, compact: per path [M, V] pairs."""
+    from blank_traffic.output import provenance
+
+    from .hysteresis import loop
+
+    out: list[dict[str, Any]] = []
+    for v in HEADLINE[2]:
+        lp = loop((a, str(v), length, "maximal", 0))
+        out.append(
+            {
+                "v": str(v),
+                "leave_up": lp["leave_up"],
+                "return_down": lp["return_down"],
+                "up": [[r["particles"], r["V"]] for r in lp["up"]],
+                "down": [[r["particles"], r["V"]] for r in lp["down"]],
+                "largest_transient": max(r["transient"] for r in lp["up"] + lp["down"]),
+            }
+        )
+    return {"provenance": provenance(), "a": a, "length": length, "loops": out}
+
+
+def headline_figure(data: dict[str, Any], path: str) -> None:
+    """One panel per v: (e:00) in grey (plot.draw_fd), the finite-L diagram's values as
+    small grey dots, the maximal loop going up (blue) and coming down (red)."""
+    from blank_traffic import plot
+
+    plt = plot._pyplot()
+    a, length = Fraction(data["a"]), data["length"]
+    loops = data["loops"]
+    fig, axes = plt.subplots(1, len(loops), figsize=(5.2 * len(loops), 4.4))
+    for ax, lp in zip(axes, loops, strict=True):
+        v = int(lp["v"])
+        plot.draw_fd(ax, a, Fraction(v), labels=ax is axes[0])
+        dots = finite_diagram(a, v, length)
+        ax.scatter(
+            [float(Fraction(r)) for r, _ in dots],
+            [float(Fraction(x)) for _, x in dots],
+            s=1.5,
+            color="0.55",
+            zorder=2,
+            label="finite-L values (docs/RING-LAWS.md)" if ax is axes[0] else None,
+        )
+        for key, colour, name in (("up", "tab:blue", "adding"), ("down", "tab:red", "removing")):
+            xs = [m / length for m, _ in lp[key]]
+            ys = [float(Fraction(x)) for _, x in lp[key]]
+            ax.plot(xs, ys, color=colour, lw=1.1, zorder=3, label=name if ax is axes[0] else None)
+        ax.set_title(
+            f"v = {v}: leaves at {lp['leave_up']}, returns at {lp['return_down']}", fontsize=10
+        )
+    axes[0].legend(loc="upper right", fontsize=7, framealpha=0.9)
+    fig.suptitle(f"The maximal loop, a = {data['a']}, L = {length}", fontsize=11)
+    plot._save(fig, path)
 
 
 def stable(data: dict[str, Any]) -> dict[str, Any]:
@@ -173,6 +253,14 @@ def main(argv: list[str] | None = None) -> int:
     from blank_traffic.output import write_json
 
     args = sys.argv[1:] if argv is None else argv
+    if args[:1] == ["maximal"]:  # the headline picture: docs/hysteresis/maximal-a1_2-L1000
+        folder = Path(args[1] if len(args) > 1 else "docs/hysteresis")
+        name = f"maximal-a{HEADLINE[0].replace('/', '_')}-L{HEADLINE[1]}"
+        data = maximal_loops()
+        write_json(folder / f"{name}.json", data)
+        headline_figure(data, str(folder / f"{name}.png"))
+        print(f"wrote {folder / name}.json and .png")
+        return 0
     folder = Path(args[0] if args else "docs/figures")
     folder.mkdir(parents=True, exist_ok=True)
     for name, make in FIGURES.items():

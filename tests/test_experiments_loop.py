@@ -114,3 +114,24 @@ def test_gentle_downward_transients_follow_the_ring_law() -> None:
                 if m == back:
                     want = 0 if length % (w + 1) == 1 else w * m
                 assert r["transient"] == want, (a, length, m)
+
+
+def test_the_headline_loops_meet_the_ring_laws() -> None:
+    """docs/hysteresis/maximal-a1_2-L1000.json (the headline picture's data): each loop
+    leaves at [L/(v + 1)] + 1 and, for v = 1, returns at the ring-return count; for v = 2, 3
+    at the largest M with N > D_0(M) (no ring of the k = 0 family, ring-atlas)."""
+    import json
+    from pathlib import Path
+
+    from blank_traffic.search.ring_laws import ramp, return_count
+
+    path = Path(__file__).resolve().parent.parent / "docs/hysteresis/maximal-a1_2-L1000.json"
+    data = json.loads(path.read_text())
+    a, length = Fraction(data["a"]), data["length"]
+    for lp in data["loops"]:
+        v = int(lp["v"])
+        assert lp["leave_up"] == str(Fraction(length // (v + 1) + 1, length))
+        back = max(m for m in range(1, length) if length - m > ramp(m, a, v, 0))
+        assert lp["return_down"] == str(Fraction(back, length))
+        if v == 1:
+            assert back == return_count(length, a)
