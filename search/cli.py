@@ -11,13 +11,14 @@ sites, velocities on the grid of multiples of 1/q, q the denominator of a), rand
 (Hypothesis, seeded, shrunk) or symbolic (the z3/sympy checks of blank-traffic prove).
 The verdict is printed with the minimal counterexample in the paper's notation and the
 command that replays it; a search that finds nothing says in which domain.  Exit status:
-0 no counterexample, 1 counterexample (or refuted), 3 unknown (out of time), 2 bad input.
+0 no counterexample, 1 counterexample (or refuted), 2 bad input (an empty domain too),
+3 unknown (out of time), 4 your claim failed (it raised, or returned something that is not a
+bool: its traceback, then one line with the instance and the command that replays it).
 """
 
 from __future__ import annotations
 
 import argparse
-import importlib
 import math
 import shlex
 import sys
@@ -60,41 +61,10 @@ def check_budget(value: float | None, option: str = "--budget") -> float | None:
 
 
 def user_claim(spec_text: str, max_sites: int | None) -> Claim:
-    """``module:name``: a Claim, or a plain function of one Instance returning a bool (then
-    on rings and lines, a in {1/2, 1/3, 1}, v = 1, up to 6 sites)."""
-    from .claims import Claim, Domain
+    """``module:name``: the user's claim, loaded and guarded (``search.user.load``)."""
+    from .user import load
 
-    module_name, sep, name = spec_text.partition(":")
-    if not sep or not module_name or not name:
-        raise ModelError(
-            f"--claim: expected MODULE:NAME, e.g. my_module:my_claim, got {spec_text!r}"
-        )
-    if "" not in sys.path:
-        sys.path.insert(0, "")
-    try:
-        module = importlib.import_module(module_name)
-    except ImportError as err:
-        raise ModelError(f"--claim: cannot import {module_name} ({err})") from None
-    target = getattr(module, name, None)
-    if isinstance(target, Claim):
-        return target
-    if not callable(target):
-        raise ModelError(f"--claim: {module_name} has no function or Claim named {name}")
-    doc = (target.__doc__ or "").strip().splitlines()
-    return Claim(
-        id=f"{module_name}:{name}",
-        label="user claim",
-        sentence=doc[0] if doc else name,
-        finite_form="rings (one period) and line windows from site 0",
-        domain=Domain(
-            ("ring", "line"),
-            (Fraction(1, 2), Fraction(1, 3), Fraction(1)),
-            (Fraction(1),),
-            6 if max_sites is None else max_sites,
-        ),
-        holds=target,
-        engines=("exhaustive", "random"),
-    )
+    return load(spec_text, max_sites)
 
 
 def find_claim(args: argparse.Namespace) -> Claim:
@@ -190,6 +160,11 @@ def result_json(result: Result, claim: Claim) -> dict[str, Any]:
         "instances": result.instances,
         "seconds": result.seconds,
         "counterexample": instance_json(result.counterexample, claim),
+        **(
+            {"nonvacuous": result.nonvacuous, "sensitivity": result.sensitivity}
+            if result.engine == "exhaustive"
+            else {}
+        ),
     }
 
 
@@ -208,6 +183,19 @@ def report(result: Result, claim: Claim) -> list[str]:
     if result.counterexample is not None:
         lines.append(f"counterexample  {describe_instance(result.counterexample)}")
         lines.append(f"replay   {replay_command(result.counterexample, reading_of(claim))}")
+    if result.nonvacuous is not None:
+        lines.append(f"nonvacuous  {result.nonvacuous} of the instances are real tests")
+    if result.engine == "exhaustive" and result.verdict != "unknown":
+        s = result.sensitivity
+        shown = (
+            "absent (the claim declares no variant)"
+            if s is None
+            else (
+                f"{s['variant']} ({s['text']}): {s['verdict']}"
+                + (f" at {s['counterexample']['config']}" if s["counterexample"] else "")
+            )
+        )
+        lines += wrap.wrap(f"sensitivity  {shown}")
     return lines
 
 
@@ -261,24 +249,66 @@ def cmd_search(args: argparse.Namespace) -> int:
         check_scheduler(args.scheduler)
     claim = find_claim(args)
     from .engines import run
+    from .user import CLAIM_FAILED, ClaimFailure
 
     engine = args.engine or claim.engines[0]
-    result = run(
-        claim,
-        engine,
-        max_sites=args.max_sites,
-        a_values=a_values,
-        v_values=v_values,
-        budget=budget,
-        scheduler=args.scheduler,
-        seed=args.seed,
-        **({} if args.examples is None else {"examples": args.examples}),
-    )
+    check_engine_options(args, engine)
+    try:
+        result = run(
+            claim,
+            engine,
+            max_sites=args.max_sites,
+            a_values=a_values,
+            v_values=v_values,
+            budget=budget,
+            scheduler=args.scheduler,
+            seed=args.seed,
+            max_work=args.max_work,
+            **({} if args.examples is None else {"examples": args.examples}),
+        )
+    except ClaimFailure as failure:
+        sys.stderr.writelines(failure.lines)
+        inst = failure.instance
+        print(
+            f"blank-traffic: error: claim {failure.claim_id} {failure.reason}, on "
+            f"{describe_instance(inst)}; replay: {replay_command(inst, reading_of(claim))}",
+            file=sys.stderr,
+        )
+        return CLAIM_FAILED
+    if result.verdict == "no-counterexample" and result.instances == 0:
+        raise ModelError(
+            f"claim {claim.id}: its domain holds no instance ({result.domain}); a search of "
+            "nothing proves nothing: widen --max-sites, --a, --v or the claim's Domain"
+        )
+    from .sensitivity import annotate  # nonvacuous and sensitivity (issue 18)
+
+    result = annotate(claim, result, args.max_sites, a_values, v_values)
     for line in report(result, claim):
         print(line)
     if args.json is not None:
         write_json(args.json, {"provenance": provenance(), "result": result_json(result, claim)})
     return EXIT.get(result.verdict, 0)
+
+
+def check_engine_options(args: argparse.Namespace, engine: str) -> None:
+    """Options that the chosen engine would ignore are refused, not dropped."""
+    ignored = []
+    if engine != "random" and args.examples is not None:
+        ignored.append("--examples")
+    if engine != "random" and args.seed != DEFAULT_SEED:
+        ignored.append("--seed")
+    if engine != "exhaustive" and args.scheduler is not None:
+        ignored.append("--scheduler")
+    if args.check_manifest:
+        ignored.append("--check-manifest (it needs --all)")
+    if ignored:
+        raise ModelError(
+            f"--engine {engine} does not use {', '.join(ignored)}; drop it or choose the "
+            "engine that does"
+        )
+
+
+DEFAULT_SEED = 20050411
 
 
 def register(parser: argparse.ArgumentParser) -> None:
@@ -315,7 +345,14 @@ def register(parser: argparse.ArgumentParser) -> None:
         help="run exhaustive shards on a Dask cluster, e.g. tcp://host:8786",
     )
     parser.add_argument(
-        "--seed", type=count("--seed", 0), default=20050411, help="seed of the random engine"
+        "--seed", type=count("--seed", 0), default=DEFAULT_SEED, help="seed of the random engine"
+    )
+    parser.add_argument(
+        "--max-work",
+        type=count("--max-work"),
+        metavar="N",
+        help="refuse, before it starts, a search estimated at more than N site-steps (each "
+        "instance of L sites counted as L (L + ceil(v/a)); default 10^10)",
     )
     parser.add_argument(
         "--examples",

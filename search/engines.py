@@ -24,6 +24,7 @@ from typing import Any
 from blank_traffic.spec import HOLE, Config, ModelError, is_admissible, jams, n_particles
 
 from .claims import ENGINES, Claim, Instance, Result
+from .user import OutOfTime, Seen, watchdog
 
 NO_CX = "no-counterexample"
 CX = "counterexample"
@@ -44,8 +45,8 @@ class Budget:
         return self.seconds is not None and time.monotonic() - self.start >= self.seconds
 
 
-class OutOfTime(Exception):
-    """The budget ran out (the verdict is then ``unknown``)."""
+#: The default of ``--max-work`` for ``search``: estimated site-steps, as for simulate.
+MAX_WORK = 10**10
 
 
 def instance_key(inst: Instance) -> tuple[Any, ...]:
@@ -65,9 +66,13 @@ def parameters(
 ) -> tuple[tuple[Fraction, ...], tuple[Fraction, ...]]:
     """The a and v searched: the given ones (checked against the claim's hypotheses) or the
     domain's defaults."""
+    from blank_traffic.spec import positive
+
     dom = claim.domain
-    avals = tuple(dom.a_values if a_values is None else a_values)
-    vvals = tuple(dom.v_values if v_values is None else v_values)
+    avals = tuple(dom.a_values if a_values is None else (positive(a, "--a") for a in a_values))
+    vvals = tuple(dom.v_values if v_values is None else (positive(v, "--v") for v in v_values))
+    if not avals or not vvals:
+        raise ModelError(f"{claim.id}: give at least one value of --a and of --v, e.g. 1/2")
     for a in avals:
         if not dom.a_ok(a):
             raise ModelError(f"--a {a}: outside the hypotheses of {claim.id} ({claim.label})")
@@ -105,10 +110,23 @@ def describe(
 def replayed(claim: Claim, inst: Instance) -> Instance:
     """``inst``, after the spec confirms it refutes the claim."""
     if claim.holds(inst):
+        if claim.batch is None:
+            raise ModelError(undecided(claim, inst))
         raise AssertionError(
             f"{claim.id}: the engine reported a counterexample the spec does not confirm: {inst}"
         )
     return inst
+
+
+def undecided(claim: Claim, inst: Instance) -> str:
+    """The refusal of a claim that failed on ``inst`` and holds on it when asked again."""
+    from .cli import describe_instance
+
+    return (
+        f"claim {claim.id} failed on {describe_instance(inst)} during the search and holds on "
+        "it when asked again: a claim must give the same answer for the same instance "
+        "(no randomness, clock or state kept between calls)"
+    )
 
 
 # --- listed instances (constructions, signed configurations) ---------------------------------
@@ -184,9 +202,18 @@ def search_exhaustive(
         from . import exhaustive
     except ImportError as err:  # pragma: no cover - until the engine lands
         raise ModelError(f"the exhaustive engine is not available here ({err})") from None
-    result = exhaustive.search(
-        claim, max_sites, avals, vvals, scheduler=scheduler, budget=budget.seconds
-    )
+    from blank_traffic.progress import Progress
+
+    with Progress(max_sites, f"search {claim.id} (sites)") as bar:
+        result = exhaustive.search(
+            claim,
+            max_sites,
+            avals,
+            vvals,
+            scheduler=scheduler,
+            budget=budget.seconds,
+            on_layer=lambda sites, instances, failures: bar.update(),
+        )
     if result.counterexample is not None:
         replayed(claim, result.counterexample)
     return result
@@ -256,7 +283,6 @@ def search_random(
     from hypothesis import HealthCheck, Phase, find, settings
     from hypothesis.errors import NoSuchExample, Unsatisfiable
 
-    start = time.monotonic()
     domain = (
         describe(claim, "random", max_sites, avals, vvals) + f", {examples} examples, seed {seed}"
     )
@@ -285,11 +311,18 @@ def search_random(
             random=stdlib_random.Random(seed),
         )
     except NoSuchExample:
-        return Result(claim.id, "random", NO_CX, domain, count, elapsed(start), None)
-    except (OutOfTime, Unsatisfiable):
-        return Result(claim.id, "random", "unknown", domain, count, elapsed(start), None)
+        return Result(claim.id, "random", NO_CX, domain, count, elapsed(budget.start), None)
+    except OutOfTime:
+        note = out_of_time(budget.seconds)
+        return Result(
+            claim.id, "random", "unknown", domain + note, count, elapsed(budget.start), None
+        )
+    except Unsatisfiable:
+        return Result(claim.id, "random", "unknown", domain, count, elapsed(budget.start), None)
     smallest = shrink(claim, replayed(claim, found))
-    return Result(claim.id, "random", CX, domain, count, elapsed(start), replayed(claim, smallest))
+    return Result(
+        claim.id, "random", CX, domain, count, elapsed(budget.start), replayed(claim, smallest)
+    )
 
 
 def smaller(inst: Instance) -> Iterator[Config]:
@@ -382,28 +415,139 @@ def run(
     scheduler: str | None = None,
     examples: int = RANDOM_EXAMPLES,
     seed: int = RANDOM_SEED,
+    max_work: int | None = None,
 ) -> Result:
-    """Decide ``claim`` with ``engine`` within the domain (defaults: the claim's own)."""
+    """Decide ``claim`` with ``engine`` within the domain (defaults: the claim's own).
+
+    Refused before any work (ModelError): an engine the claim does not have, parameters
+    outside its hypotheses, a budget that is not a positive finite number of seconds, a
+    seed or example count that is not a whole number, and a search estimated at more than
+    ``max_work`` site-steps (``search_work``; default ``MAX_WORK``).  The budget ends the
+    search wherever it is, inside a claim too (``search.user.watchdog``): then ``unknown``."""
     if engine not in ENGINES:
         raise ModelError(f"--engine must be one of {', '.join(ENGINES)}, got {engine!r}")
     if engine not in claim.engines:
         raise ModelError(
-            f"--engine {engine}: {claim.id} has the engines {', '.join(claim.engines)}"
+            f"--engine {engine}: {claim.id} has the engines {', '.join(claim.engines) or 'none'}"
         )
     avals, vvals = parameters(claim, a_values, v_values)
     sites = claim.domain.max_sites if max_sites is None else max_sites
-    if sites < 1:
-        raise ModelError(f"--max-sites must be at least 1, got {sites}")
+    if isinstance(sites, bool) or not isinstance(sites, int) or sites < 1:
+        raise ModelError(f"--max-sites must be a whole number >= 1, got {sites!r}")
+    check_options(budget, examples, seed)
+    if engine != "symbolic":
+        check_search_work(claim, engine, sites, avals, vvals, examples, max_work)
     limit = Budget(budget)
-    if engine == "symbolic":
-        if max_sites is not None or a_values is not None or v_values is not None:
-            raise ModelError(
-                "--engine symbolic: the checks have their own bounds; drop --max-sites, --a, --v"
-            )
-        return search_symbolic(claim, limit)[0]
+    Seen.reset()
+    try:
+        with watchdog(budget):
+            if engine == "symbolic":
+                if max_sites is not None or a_values is not None or v_values is not None:
+                    raise ModelError(
+                        "--engine symbolic: the checks have their own bounds; "
+                        "drop --max-sites, --a, --v"
+                    )
+                return search_symbolic(claim, limit)[0]
+            if engine == "random":
+                return search_random(claim, sites, avals, vvals, limit, examples, seed)
+            return search_exhaustive(claim, sites, avals, vvals, limit, scheduler)
+    except OutOfTime:
+        domain = describe(claim, engine, sites, avals, vvals)
+        seconds = elapsed(limit.start)
+        return Result(
+            claim.id, engine, "unknown", domain + out_of_time(budget), Seen.calls, seconds, None
+        )
+
+
+def out_of_time(budget: float | None) -> str:
+    """The note of a search its budget ended, with the instance a user's claim was on."""
+    note = f"; the budget of {budget} s ran out"
+    if Seen.instance is not None:
+        from .cli import describe_instance
+
+        note += f" while the claim was evaluating {describe_instance(Seen.instance)}"
+    return note
+
+
+def check_options(budget: object, examples: object, seed: object) -> None:
+    """The budget, the random engine's example count and seed, checked before any work."""
+    import math
+
+    if budget is not None and (
+        isinstance(budget, bool)
+        or not isinstance(budget, (int, float))
+        or not math.isfinite(budget)
+        or budget <= 0
+    ):
+        raise ModelError(f"--budget must be a positive finite number of seconds, got {budget!r}")
+    if isinstance(examples, bool) or not isinstance(examples, int) or examples < 1:
+        raise ModelError(f"--examples must be a whole number >= 1, got {examples!r}")
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise ModelError(f"--seed must be a whole number >= 0, got {seed!r}")
+
+
+def search_work(
+    claim: Claim,
+    engine: str,
+    sites: int,
+    avals: tuple[Fraction, ...],
+    vvals: tuple[Fraction, ...],
+    examples: int,
+    stop: int,
+) -> int:
+    """The estimate of a search in site-steps: every configuration of the domain, each of
+    L sites counted as L (L + ceil(v/a)) site-steps (an orbit through a lap and the
+    acceleration of a particle from rest to v; a jam claim evaluates at least one instance
+    per configuration), summed until it passes ``stop``; the random engine's examples as
+    configurations of the largest size.  Listed instances (constructions, signed
+    configurations) are few by construction: 0."""
+    from . import enumerate as en
+
+    dom = claim.domain
+    if dom.construction is not None or dom.signed:
+        return 0
+
+    def cost(size: int, a: Fraction, v: Fraction) -> int:
+        return size * (size + -(-v // a))
+
     if engine == "random":
-        return search_random(claim, sites, avals, vvals, limit, examples, seed)
-    return search_exhaustive(claim, sites, avals, vvals, limit, scheduler)
+        return max(examples * cost(sites, a, v) for a in avals for v in vvals)
+    total = 0
+    for size in range(1, sites + 1):
+        for boundary in dom.boundaries:
+            for a in avals:
+                for v in vvals:
+                    grid = en.make_grid(a, v, en.grid_q(a, vvals))
+                    total += en.layer(boundary, size, grid).count * cost(size, a, v)
+                    if total > stop:
+                        return total
+    return total
+
+
+def check_search_work(
+    claim: Claim,
+    engine: str,
+    sites: int,
+    avals: tuple[Fraction, ...],
+    vvals: tuple[Fraction, ...],
+    examples: int,
+    max_work: int | None,
+) -> None:
+    """Refuse, before it starts, a search estimated at more than ``max_work`` (default
+    ``MAX_WORK``) site-steps."""
+    from blank_traffic.spec.limits import count_text
+    from blank_traffic.spec.params import whole
+
+    limit = MAX_WORK if max_work is None else whole(max_work, "--max-work", least=1)
+    need = search_work(claim, engine, sites, avals, vvals, examples, limit)
+    if need > limit:
+        raise ModelError(
+            f"search {claim.id} --engine {engine} up to {sites} sites is estimated at "
+            f"{'over ' if engine == 'exhaustive' else ''}{count_text(need)} site-steps "
+            f"(each instance of L sites counted as L (L + ceil(v/a))), more than --max-work "
+            f"{count_text(limit)}; ask for less (--max-sites, --a, --v), or pass a larger "
+            "--max-work"
+        )
 
 
 def first_engine(claim: Claim) -> str:

@@ -308,6 +308,11 @@ def domain_text(
     boundary = " and ".join(claim.domain.boundaries)
     shapes = "; ".join(kinds[b] for b in claim.domain.boundaries)
     per_jam = ", one instance per jam" if claim.domain.jam_claim else ""
+    fewer = [f"a = {a}: {k} fewer" for a, k in claim.domain.fewer_sites if a in a_s]
+    if fewer:
+        per_jam += f", sites per a ({', '.join(fewer)}, as far as the size reached allows)"
+    if claim.domain.excluded:
+        per_jam += f"; excluded: {claim.domain.excluded}"
     return (
         f"{boundary} instances of at most {sites} sites ({shapes}), "
         f"a in {{{', '.join(map(str, a_s))}}}, v in {{{', '.join(map(str, v_s))}}}, "
@@ -387,6 +392,8 @@ def search(
         layer_instances = 0
         for boundary in claim.domain.boundaries:
             for a in a_s:
+                if size > claim.domain.sites_for(a, sites):
+                    continue  # Domain.fewer_sites: this a stops earlier
                 for v in v_s:
                     grid = en.make_grid(a, v, en.grid_q(a, v_s))
                     lay = en.layer(boundary, size, grid)
@@ -447,6 +454,10 @@ def finish(
     if least is not None:
         inst = least[1]
         if claim.holds(inst):
+            if not uses_fast_path(claim):
+                from .engines import undecided
+
+                raise ModelError(undecided(claim, inst))
             raise RuntimeError(
                 f"claim {claim.id}: the fast path says {inst} fails but claim.holds accepts "
                 "it; the fast path disagrees with the spec (a bug, please report it)"

@@ -5,6 +5,7 @@ the symbolic engine against the proofs checks, and the minimal witnesses of the 
 from __future__ import annotations
 
 import itertools
+from dataclasses import replace
 from fractions import Fraction as F
 
 import pytest
@@ -197,8 +198,12 @@ def test_an_engine_never_reports_an_unconfirmed_counterexample() -> None:
     claim = Claim(
         "t", "", "", "", Domain(("line",), (F(1),), (F(1),), 2), lambda i: True, ("random",)
     )
-    with pytest.raises(AssertionError):
+    # a claim without a fast path was evaluated by the same predicate: the claim changed
+    # its answer (search.engines.undecided); with a fast path, the engine is wrong
+    with pytest.raises(spec.ModelError, match="same answer for the same instance"):
         engines.replayed(claim, inst("0", 1))
+    with pytest.raises(AssertionError):
+        engines.replayed(replace(claim, batch=lambda batch: None), inst("0", 1))
 
 
 def test_out_of_time_is_unknown() -> None:
