@@ -183,12 +183,17 @@ def check_distinct(outputs: Iterable[tuple[str, str | os.PathLike[str] | None]])
 def check_picture(path: str | os.PathLike[str], option: str, formats: Iterable[str]) -> str:
     """The format of a picture, from its name's suffix, which must be one of ``formats``
     (checked before the run, not after it)."""
-    suffix = Path(os.fspath(path)).suffix.lower().lstrip(".")
-    allowed = list(formats)
+    name = path_name(path, option)
+    suffix = Path(name).suffix.lower().lstrip(".")
+    allowed = list(formats) if isinstance(formats, (list, tuple)) else None
+    if not allowed or not all(isinstance(f, str) for f in allowed):
+        raise ModelError(
+            f"formats must be a nonempty list of suffixes such as ['png'], got {formats!r:.40}"
+        )
     if suffix not in allowed:
         got = f"the suffix .{suffix}" if suffix else "no suffix"
         raise ModelError(
-            f"{option} {os.fspath(path)}: a picture's name must end in "
+            f"{option} {name}: a picture's name must end in "
             f"{' or '.join('.' + f for f in allowed)} (it has {got}); rename it"
         )
     return suffix
@@ -347,6 +352,8 @@ def _mode_for(target: Path) -> int:
 def write_text(path: str | os.PathLike[str], text: str) -> None:
     """Write ``text`` to ``path`` by the writer rules (a regular file atomically, flushed to
     disk before the rename)."""
+    if not isinstance(text, str):
+        raise ModelError(f"the text to write to {path} must be a str, got {type(text).__name__}")
     try:
         with atomic_path(path) as temp, open(temp, "w", encoding="utf-8") as handle:
             handle.write(text)
@@ -357,4 +364,8 @@ def write_text(path: str | os.PathLike[str], text: str) -> None:
 
 def write_json(path: str | os.PathLike[str], data: Any) -> None:
     """Write ``data`` as indented JSON to ``path`` by the writer rules."""
-    write_text(path, json.dumps(data, indent=2) + "\n")
+    try:
+        text = json.dumps(data, indent=2, allow_nan=False)
+    except (TypeError, ValueError) as err:  # a set, an object, NaN: not JSON
+        raise ModelError(f"the data for {path} is not JSON ({err})") from None
+    write_text(path, text + "\n")

@@ -104,8 +104,8 @@ def _reachable(address: str) -> None:
 
 
 def _on_cluster(fn: Callable[[J], R], jobs: list[J], address: str, label: str) -> list[R]:
+    _reachable(address)  # before importing distributed, which takes seconds
     distributed: Any = require("distributed", "--scheduler")
-    _reachable(address)
     try:
         client = distributed.Client(address, timeout=f"{CONNECT_TIMEOUT}s")
     except (OSError, TimeoutError, ValueError) as err:

@@ -42,6 +42,8 @@ def check_atlas(a: Fraction, v: Fraction, max_length: int) -> None:
     from .common import check_length
 
     max_length = check_length(max_length, 1, "--max-length")
+    if max_length > 18:  # first: base ** max_length of a huge max_length would never end
+        raise ModelError(f"--max-length {max_length} is too large to enumerate; use 18 or less")
     _, _, vq, _ = units(a, v)
     base = vq + 2
     if base**max_length >= 2**62:

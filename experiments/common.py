@@ -37,6 +37,8 @@ def unfrac(text: object, what: str) -> Fraction:
 def parse_densities(text: str) -> list[Fraction]:
     """``start:stop:step`` (stop included when the grid reaches it) or a comma list, each
     exact ("0.02", "1/3"), each strictly between 0 and 1."""
+    if not isinstance(text, str):
+        raise ModelError(f"--densities: expected text such as 0.02:0.98:0.02, got {text!r:.40}")
     text = text.strip()
     if ":" in text:
         parts = text.split(":")

@@ -143,6 +143,7 @@ ATLAS = {
         "gamma1": frac("0", "1"),
         "gamma2": frac("0", "1"),
         "rings": WHOLE,
+        "rings_per_second": {"type": "number", "minimum": 0},
         "densities": {
             "type": "array",
             "maxItems": LIST_MAX,

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from . import algebra, dynamics, lifetimes
+from . import algebra, automata, dynamics, lifetimes
 from .verdicts import PROVED, REFUTED, UNKNOWN, Budget, Check, Outcome
 
 Z = "all of Z by locality"
@@ -121,6 +121,53 @@ def signed_mass_change_exceeds_one(example: dict | None) -> bool:
     after = signed_step(particles, example["a"], example["v"], "figure")
     inside = [sum(1 for i, _ in c if lo <= i <= hi) for c in (particles, after)]
     return abs(inside[1] - inside[0]) > 1
+
+
+#: The bound of the every-length checks (proofs/automata.py, docs/PROOFS.md).
+GRID_BOUND = "every window length: the product automaton explored completely"
+
+
+def grid_bounds(a: str) -> dict:
+    """The structured bound of an every-length check: all lengths, one a, its grid."""
+    q = Fraction(a).denominator
+    return {"lengths": "all", "a": a, "velocities": f"grid 1/{q}", "v_values": ["1"]}
+
+
+def grid_checks() -> tuple[Check, ...]:
+    """Per a of automata.GRID_A: the lemma and the corrected Theorem 2.1 (proved, with a
+    certificate) and the printed Theorem 2.1 (refuted by the shortest violating word)."""
+    out = []
+    for a in automata.GRID_A:
+        domain = (
+            f"jams on the line, v = 1, a = {a}, velocities multiples of 1/{Fraction(a).denominator}"
+        )
+        out += [
+            Check(
+                f"ba-weight:corrected:grid-a={a}",
+                "Theorem 2.1, proof, corrected basin: W(BA(J(1))) = W(BA(J)) - 1, J dies at W = 1",
+                domain,
+                f"{GRID_BOUND}; certificate",
+                automata.lemma_check(f"ba-weight:corrected:grid-a={a}", a),
+                grid_bounds(a),
+            ),
+            Check(
+                f"thm-2.1-corrected:grid-a={a}",
+                "Theorem 2.1 corrected (late arrival), from the lemma by induction on tau",
+                domain,
+                f"{GRID_BOUND}; the lemma's certificate re-checked",
+                automata.theorem_check(f"thm-2.1-corrected:grid-a={a}", a),
+                grid_bounds(a),
+            ),
+            Check(
+                f"thm-2.1:grid-a={a}",
+                "Theorem 2.1 (t:life-time) as printed, against the proved corrected basin",
+                domain,
+                f"{GRID_BOUND}; least shortest violating word",
+                automata.printed_theorem_check(a),
+                grid_bounds(a),
+            ),
+        ]
+    return tuple(out)
 
 
 CHECKS: tuple[Check, ...] = (
@@ -288,6 +335,7 @@ CHECKS: tuple[Check, ...] = (
         algebra.theorem_4_1_count,
         {"symbolic_integers": True},
     ),
+    *grid_checks(),
 )
 
 BY_ID = {check.id: check for check in CHECKS}

@@ -7,13 +7,16 @@ Examples:
   blank-traffic prove --list
   blank-traffic prove adm-preservation thm-2.1
   blank-traffic prove --quiet --json proofs-report.json
+  blank-traffic prove --check-certificate proofs/certificates/ba-weight-corrected-a1_2.json
 
 Each check is proved (for all inputs, by locality), verified-bounded (within the bound
 shown), refuted (a counterexample the spec confirms, printed under the table with the
 command that replays it) or unknown (out of time).  The exit status is 0 when every verdict
 and bound is the manifest's, 1 when one differs, 2 on bad input.
 --write-manifest runs every check and the quick tier of blank-traffic search and rewrites
-proofs/manifest.json.
+proofs/manifest.json.  The every-length checks (ids ending in :grid-a=A, docs/PROOFS.md)
+write certificates to proofs/certificates/; --check-certificate re-verifies one (exit 0
+when it proves its claim, 1 when rejected).
 """
 
 from __future__ import annotations
@@ -51,7 +54,7 @@ def run_check(check: Check, timeout: float) -> Record:
                 f"{check.id}: the spec does not confirm the counterexample "
                 f"{outcome.counterexample}; the encoding disagrees with the spec"
             )
-    return {
+    record = {
         "id": check.id,
         "label": check.label,
         "verdict": outcome.verdict,
@@ -60,6 +63,41 @@ def run_check(check: Check, timeout: float) -> Record:
         "queries": budget.queries,
         "counterexample": outcome.counterexample,
     }
+    return record | certificate_field(check.id)
+
+
+def certificate_field(check_id: str) -> Record:
+    """{"certificate": PATH} for an every-length proof that wrote or checked one."""
+    from .automata import WRITTEN
+
+    return {"certificate": WRITTEN[check_id]} if check_id in WRITTEN else {}
+
+
+def check_certificate(path: str) -> int:
+    """``prove --check-certificate PATH``: re-verify a certificate (proofs/certificate.py);
+    0 when it proves its claim, 1 when it is rejected, 2 when it cannot be read."""
+    from .certificate import CertificateError, check
+
+    try:
+        with open(path, encoding="utf-8") as f:
+            text = f.read()
+    except (OSError, UnicodeDecodeError) as err:
+        raise ModelError(
+            f"--check-certificate {path}: cannot read it ({err}); name a certificate file "
+            "such as proofs/certificates/ba-weight-corrected-a1_2.json"
+        ) from None
+    start = time.monotonic()
+    try:
+        summary = check(text)
+    except CertificateError as err:
+        print(f"blank-traffic prove: --check-certificate {path}: rejected: {err}", file=sys.stderr)
+        return 1
+    print(
+        f"{path}: proves {summary['claim']} at a = {summary['a']} for every window length "
+        f"({summary['states']} states, {summary['transitions']} transitions, "
+        f"{time.monotonic() - start:.2f} s)"
+    )
+    return 0
 
 
 def load_manifest() -> dict[str, Record]:
@@ -248,6 +286,8 @@ def cmd_prove(args: argparse.Namespace) -> int:
     refuse_ignored(args)
     if args.json is not None:
         check_writable(args.json, "--json")
+    if args.check_certificate is not None:
+        return check_certificate(args.check_certificate)
     if args.list:
         for line in list_lines():
             print(line)
@@ -327,6 +367,11 @@ def register(parser: argparse.ArgumentParser) -> None:
         "--check-manifest",
         action="store_true",
         help="kept for scripts: the comparison with proofs/manifest.json always runs",
+    )
+    parser.add_argument(
+        "--check-certificate",
+        metavar="PATH",
+        help="re-verify the certificate of an every-length proof (docs/PROOFS.md) and exit",
     )
     parser.add_argument(
         "--write-manifest",

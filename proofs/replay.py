@@ -32,6 +32,8 @@ from blank_traffic.spec import (
 )
 from blank_traffic.spec.model import particle_sites
 
+from .automata import GRID_A
+
 if TYPE_CHECKING:  # verdicts imports z3; the type alone is needed here
     from .verdicts import Counterexample
 
@@ -152,6 +154,8 @@ REPLAYS: dict[str, Callable[[Counterexample], bool]] = {
     "thm-2.1-shifted-cond:a<1/2": fails_theorem_2_1("shifted"),
     "thm-4.1-count": fails_theorem_4_1_count,
 }
+#: The every-length refutations of the printed Theorem 2.1, one per a (proofs/automata.py).
+REPLAYS.update({f"thm-2.1:grid-a={a}": fails_theorem_2_1("printed") for a in GRID_A})
 
 
 def replay(check_id: str, cx: Counterexample) -> bool:

@@ -102,6 +102,13 @@ def basin_weight(x: Config, n: int, m: int, a: Fraction, cond: str) -> int:
     return lifetime_by_theorem(x, n, m, a, cond)
 
 
+def grid_checks(claim: str) -> tuple[str, ...]:
+    """The every-length checks of ``claim`` (proofs/automata.py), one per a of the grid."""
+    from blank_traffic.proofs.automata import GRID_A
+
+    return tuple(f"{claim}:grid-a={a}" for a in GRID_A)
+
+
 def jam_of(inst: Instance) -> tuple[int, int]:
     if inst.jam is None:
         raise ModelError("this claim is about a jam; the instance names none")
@@ -822,7 +829,7 @@ CLAIMS: tuple[Claim, ...] = (
         line_domain(max_sites=8),
         theorem_2_1("printed"),
         ("exhaustive", "random", "symbolic"),
-        ("thm-2.1", "thm-2.1:a<1", "thm-2.1:a<1/2"),
+        ("thm-2.1", "thm-2.1:a<1", "thm-2.1:a<1/2", *grid_checks("thm-2.1")),
         theorem_2_1_path("printed"),
     ),
     Claim(
@@ -845,7 +852,7 @@ CLAIMS: tuple[Claim, ...] = (
         line_domain(max_sites=5),
         theorem_2_1("corrected"),
         ("exhaustive", "random", "symbolic"),
-        ("thm-2.1-corrected",),
+        ("thm-2.1-corrected", *grid_checks("thm-2.1-corrected")),
         theorem_2_1_path("corrected"),
     ),
     Claim(
@@ -892,9 +899,14 @@ CLAIMS: tuple[Claim, ...] = (
             + ("; both ends finite" if what == "shift" else "; left tails as the footnote"),
             line_domain(),
             ba_moves(cond, what),
-            ("exhaustive", "random"),
+            ("exhaustive", "random", *(("symbolic",) if checks else ())),
+            checks,
         )
-        for what, cond in (("shift", "printed"), ("weight", "printed"), ("weight", "corrected"))
+        for what, cond, checks in (
+            ("shift", "printed", ()),
+            ("weight", "printed", ()),
+            ("weight", "corrected", grid_checks("ba-weight:corrected")),
+        )
     ),
     Claim(
         "life-cond-automatic",

@@ -811,3 +811,939 @@ def test_any_short_command_line(
         [lambda: classify_cli(argv)], cwd=str(tmp_path_factory.getbasetemp())
     )
     assert outcome in (OK, REFUSED) and seconds <= BOUND, (argv, outcome, seconds)
+
+
+# --- issue 17: the families of the commands added since issue 10 ---------------------------
+#
+# Generated, not listed: each family crosses a command's options with the classes of bad
+# input of its kind (paths of every kind, corrupted --from files, scheduler addresses,
+# options beside --from) and their valid neighbours.  The CLI lines run in-process in the
+# forked children of ``run_isolated`` (``blank_traffic.cli.main(argv)``); a few
+# subprocess smoke lines check the installed entry point.  A line expected to succeed
+# must exit 0; one expected to be refused must exit 2 with one line on stderr; a path's
+# check after the line (a symlink still a link, a device still a device, a folder still a
+# folder, a file refused still as it was) is part of the outcome.
+
+import stat as _stat  # noqa: E402
+import subprocess as _subprocess  # noqa: E402
+import sys as _sys  # noqa: E402
+from pathlib import Path as _Path  # noqa: E402
+
+from blank_traffic.experiments import atlas as _atlas  # noqa: E402
+from blank_traffic.experiments import common as _common  # noqa: E402
+from blank_traffic.experiments import fd as _fd  # noqa: E402
+from blank_traffic.experiments import hysteresis as _hysteresis  # noqa: E402
+from blank_traffic.experiments import report as _report_module  # noqa: E402
+from blank_traffic.spec import constructions as _constructions  # noqa: E402
+
+from blank_traffic import output as _output  # noqa: E402
+from blank_traffic import strategies as _strategies  # noqa: E402
+from blank_traffic import sweep as _sweep  # noqa: E402
+
+ROOT = os.geteuid() == 0
+OLD_TEXT = '{"old": true}\n'
+
+#: command -> (a cheap valid run, its output options)
+OUTPUT_COMMANDS: dict[str, tuple[list[str], list[str]]] = {
+    "simulate": (
+        ["simulate", "01..1.", "--a", "1/2", "--steps", "2"],
+        ["--json", "--png", "--svg"],
+    ),
+    "fd": (
+        ["fd", "--length", "6", "--densities", "1/3", "--starts", "jammed"],
+        ["--json", "--png", "--svg"],
+    ),
+    "hysteresis": (["hysteresis", "--length", "4"], ["--json", "--png", "--svg"]),
+    "atlas": (["atlas", "--max-length", "2"], ["--json", "--png", "--svg"]),
+    "prove": (["prove", "num-part", "--quiet"], ["--json"]),
+}
+PICTURE = {"--png": "png", "--svg": "svg"}
+
+
+@dataclass(frozen=True)
+class Line:
+    """One CLI line of the families: argv, what it must give, and a check after it."""
+
+    id: str
+    argv: list[str]
+    expect: str
+    after: Callable[[], str | None] = lambda: None
+    family: str = ""
+    command: str = ""
+
+
+def _run_line(line: Line) -> str:
+    outcome = classify_cli(line.argv)
+    if outcome.startswith("bad"):
+        return outcome
+    problem = line.after()
+    return f"bad: after the line: {problem}" if problem else outcome
+
+
+def _unchanged(path: _Path, text: str) -> Callable[[], str | None]:
+    return lambda: None if path.read_text() == text else f"{path.name} changed"
+
+
+def _still(path: _Path, test: Callable[[int], bool], what: str) -> Callable[[], str | None]:
+    return lambda: None if test(os.lstat(path).st_mode) else f"{path.name} is no longer {what}"
+
+
+def _link_kept(link: _Path, target: _Path) -> Callable[[], str | None]:
+    def check() -> str | None:
+        if not link.is_symlink():
+            return f"{link.name}: the symlink was replaced"
+        if target.exists() and target.stat().st_size == 0:
+            return f"{target.name}: empty"
+        return None
+
+    return check
+
+
+def path_kinds(folder: _Path, option: str, serial: int) -> list[tuple[str, str, str, Callable]]:
+    """(kind, path, expectation, check after) for one output option: every kind of path
+    the writer rules name, built in ``folder`` (fresh names per line, ``serial``)."""
+    suffix = PICTURE.get(option, "json")
+    stem = f"o{serial}"
+    out: list[tuple[str, str, str, Callable]] = []
+    new = folder / f"{stem}.{suffix}"
+    out.append(
+        ("new file", str(new), MUST_ACCEPT, lambda p=new: None if p.stat().st_size else "empty")
+    )
+    old = folder / f"{stem}-old.{suffix}"
+    old.write_text(OLD_TEXT)
+    out.append(
+        (
+            "existing file",
+            str(old),
+            MUST_ACCEPT,
+            lambda p=old: None if p.read_text() != OLD_TEXT else "not replaced",
+        )
+    )
+    target = folder / f"{stem}-target.{suffix}"
+    target.write_text(OLD_TEXT)
+    link = folder / f"{stem}-link.{suffix}"
+    link.symlink_to(target)
+    out.append(("symlink", str(link), MUST_ACCEPT, _link_kept(link, target)))
+    dangling = folder / f"{stem}-dangling.{suffix}"
+    dangling.symlink_to(folder / f"{stem}-nowhere.{suffix}")
+    out.append(
+        (
+            "dangling symlink",
+            str(dangling),
+            MUST_ACCEPT,
+            _link_kept(dangling, folder / f"{stem}-nowhere.{suffix}"),
+        )
+    )
+    sub = folder / f"{stem}-dir"
+    sub.mkdir()
+    out.append(("folder", str(sub), MUST_REFUSE, _still(sub, _stat.S_ISDIR, "a folder")))
+    out.append(
+        ("folder with slash", str(sub) + "/", MUST_REFUSE, _still(sub, _stat.S_ISDIR, "a folder"))
+    )
+    out.append(
+        ("missing folder", str(folder / "missing" / f"x.{suffix}"), MUST_REFUSE, lambda: None)
+    )
+    out.append(("empty", "", MUST_REFUSE, lambda: None))
+    out.append(("blank", "   ", MUST_REFUSE, lambda: None))
+    out.append(("/proc", f"/proc/x.{suffix}", MUST_REFUSE, lambda: None))
+    out.append(
+        ("name too long", str(folder / ("n" * 300 + f".{suffix}")), MUST_REFUSE, lambda: None)
+    )
+    if option == "--json":
+        out.append(("dash", "-", MUST_ACCEPT, lambda: None))
+        out.append(("/dev/stdout", "/dev/stdout", MUST_ACCEPT, lambda: None))
+    else:
+        out.append(("dash", "-", MUST_REFUSE, lambda: None))
+        for bad in ("jpg", "pdf", "json", "png.txt"):
+            if bad != suffix:
+                path = folder / f"{stem}-bad.{bad}"
+                out.append(
+                    (
+                        f"suffix .{bad}",
+                        str(path),
+                        MUST_REFUSE,
+                        lambda p=path: "written" if p.exists() else None,
+                    )
+                )
+        path = folder / f"{stem}-noext"
+        out.append(
+            ("no suffix", str(path), MUST_REFUSE, lambda p=path: "written" if p.exists() else None)
+        )
+        upper = folder / f"{stem}-upper.{suffix.upper()}"
+        out.append(
+            (
+                "upper-case suffix",
+                str(upper),
+                MUST_ACCEPT,
+                lambda p=upper: None if p.exists() else "missing",
+            )
+        )
+    if ROOT:
+        null = folder / f"{stem}-null"
+        os.mknod(null, 0o666 | _stat.S_IFCHR, os.makedev(1, 3))
+        full = folder / f"{stem}-full"
+        os.mknod(full, 0o666 | _stat.S_IFCHR, os.makedev(1, 7))
+        block = folder / f"{stem}-block"
+        os.mknod(block, 0o666 | _stat.S_IFBLK, os.makedev(7, 0))
+        if option == "--json":
+            out.append(
+                ("char device", str(null), MUST_ACCEPT, _still(null, _stat.S_ISCHR, "a device"))
+            )
+            out.append(
+                ("full device", str(full), MUST_REFUSE, _still(full, _stat.S_ISCHR, "a device"))
+            )
+        out.append(
+            (
+                "block device",
+                str(block),
+                MUST_REFUSE,
+                _still(block, _stat.S_ISBLK, "a block device"),
+            )
+        )
+    return out
+
+
+def output_lines(folder: _Path) -> list[Line]:
+    """Every command's every output option on every kind of path; pairs of outputs on one
+    path; with pictures drawn only where the path is a new file (drawing is slow)."""
+    lines: list[Line] = []
+    serial = 0
+    for command, (base, options) in OUTPUT_COMMANDS.items():
+        for option in options:
+            for kind, path, expect, after in path_kinds(folder, option, serial):
+                serial += 1
+                if (
+                    option in PICTURE
+                    and expect == MUST_ACCEPT
+                    and kind != ("new file" if option == "--png" else "symlink")
+                ):
+                    continue
+                argv = [*base, option, path]
+                lines.append(Line(cli_id(argv), argv, expect, after, "outputs", command))
+        if len(options) > 1:  # two outputs naming one path, by one name or two
+            same = folder / f"same{serial}.png"
+            alias = folder / f"alias{serial}.png"
+            alias.symlink_to(same)
+            for first, second in (("--json", "--png"), ("--png", "--svg"), ("--json", "--svg")):
+                for other in (same, alias):
+                    argv = [*base, first, str(same), second, str(other)]
+                    lines.append(
+                        Line(
+                            cli_id(argv),
+                            argv,
+                            MUST_REFUSE,
+                            lambda p=same: "written" if p.exists() else None,
+                            "outputs",
+                            command,
+                        )
+                    )
+            argv = [*base, "--json", "-", "--json", "/dev/stdout"]  # argparse: the last one
+            lines.append(Line(cli_id(argv), argv, MUST_ACCEPT, lambda: None, "outputs", command))
+    return lines
+
+
+def _valid_outputs(folder: _Path) -> dict[str, _Path]:
+    """One valid JSON file of each command, made in the parent (warm)."""
+    import matplotlib.pyplot  # noqa: F401 - the children draw warm
+
+    from blank_traffic.cli import main
+
+    files = {
+        "fd": (["fd", "--length", "8", "--densities", "1/4,1/2", "--seeds", "2"], "fd.json"),
+        "hysteresis": (
+            ["hysteresis", "--length", "5", "--protocol", "random", "--seeds", "2"],
+            "hy.json",
+        ),
+        "atlas": (["atlas", "--max-length", "3"], "at.json"),
+    }
+    out = {}
+    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+        for kind, (argv, name) in files.items():
+            path = folder / name
+            picture = str(folder / f"warm-{kind}.png")
+            assert main([*argv, "--json", str(path), "--png", picture]) == 0
+            os.unlink(picture)
+            out[kind] = path
+    return out
+
+
+def _leaves(data: object, where: tuple = (), depth: int = 0) -> Iterator[tuple]:
+    """Paths to the fields of a JSON value (dict keys, the first entry of a list)."""
+    if depth > 4:
+        return
+    if isinstance(data, dict):
+        for key, value in data.items():
+            yield (*where, key)
+            yield from _leaves(value, (*where, key), depth + 1)
+    elif isinstance(data, list) and data:
+        yield (*where, 0)
+        yield from _leaves(data[0], (*where, 0), depth + 1)
+
+
+#: Replacements of a field: name -> the JSON text put there.
+FIELD_VALUES = {
+    "null": "null",
+    "text": '"x"',
+    "negative": "-1",
+    "list": "[]",
+    "object": "{}",
+    "huge-exponent": '"1e999999999"',
+    "bad-fraction": '"1/0"',
+    "NaN": "NaN",
+    "big-int": "1" + "0" * 5000,
+}
+SENTINEL = "\u0000FIELD\u0000"
+
+
+def _set(data: Any, where: tuple, value: Any) -> Any:
+    copy = json.loads(json.dumps(data))
+    node = copy
+    for key in where[:-1]:
+        node = node[key]
+    if value is _DELETE:
+        del node[where[-1]]
+    else:
+        node[where[-1]] = value
+    return copy
+
+
+_DELETE = object()
+
+
+def from_lines(folder: _Path, valid: dict[str, _Path]) -> list[Line]:
+    """--from FILE: each field of each command's valid output deleted or replaced by each
+    bad value; broken files as a whole; the valid files themselves (also with --json: the
+    checked copy)."""
+    lines: list[Line] = []
+    serial = 0
+    for kind, path in valid.items():
+        data = json.loads(path.read_text())
+        argv = [kind, "--from", str(path)]
+        lines.append(Line(cli_id(argv), argv, MUST_ACCEPT, lambda: None, "from", kind))
+        copy = folder / f"copy-{kind}.json"
+        argv = [kind, "--from", str(path), "--json", str(copy)]
+        lines.append(
+            Line(
+                cli_id(argv),
+                argv,
+                MUST_ACCEPT,
+                lambda c=copy, p=path: (
+                    None
+                    if json.loads(c.read_text()) == json.loads(p.read_text())
+                    else "copy differs"
+                ),
+                "from",
+                kind,
+            )
+        )
+        for where in _leaves(data):
+            if where[:1] == ("provenance",):
+                continue
+            label = ".".join(str(k) for k in where)
+            required = isinstance(where[-1], str)
+            for name, text in [("deleted", None), *FIELD_VALUES.items()]:
+                if name == "deleted" and not required:
+                    continue
+                serial += 1
+                bad = folder / f"from{serial}.json"
+                if text is None:
+                    body = json.dumps(_set(data, where, _DELETE))
+                else:
+                    body = json.dumps(_set(data, where, SENTINEL)).replace(
+                        json.dumps(SENTINEL), text
+                    )
+                bad.write_text(body)
+                argv = [kind, "--from", str(bad)]
+                expect = MUST_REFUSE if name in ("NaN", "big-int") else EITHER
+                lines.append(
+                    Line(
+                        f"{kind} --from <{label} {name}>", argv, expect, lambda: None, "from", kind
+                    )
+                )
+    whole_files = {
+        "truncated": lambda text: text[: len(text) // 2],
+        "empty": lambda text: "",
+        "{}": lambda text: "{}",
+        "[]": lambda text: "[]",
+        "kind only": lambda text: '{"kind": "blank-traffic %s"}',
+        "deep": lambda text: "[" * 200_000 + "]" * 200_000,
+        "deep kind": lambda text: (
+            '{"kind": "blank-traffic %s", "points": ' + "[" * 100_000 + "]" * 100_000 + "}"
+        ),
+        "not UTF-8": lambda text: "\udcff",
+        "garbage": lambda text: "not json at all",
+        "NaN": lambda text: "NaN",
+        "big int": lambda text: "9" * 5000,
+    }
+    for kind, path in valid.items():
+        for name, make in whole_files.items():
+            serial += 1
+            bad = folder / f"whole{serial}.json"
+            body = make(path.read_text())
+            body = body.replace("%s", kind) if "%s" in body else body
+            bad.write_bytes(body.encode("utf-8", errors="surrogateescape"))
+            for extra in ([], ["--png", str(folder / f"never{serial}.png")]):
+                argv = [kind, "--from", str(bad), *extra]
+                lines.append(
+                    Line(
+                        f"{kind} --from <{name}> {' '.join(extra[:1])}",
+                        argv,
+                        MUST_REFUSE,
+                        lambda: None,
+                        "from",
+                        kind,
+                    )
+                )
+        for target in (folder / "none.json", folder):
+            argv = [kind, "--from", str(target)]
+            lines.append(Line(cli_id(argv), argv, MUST_REFUSE, lambda: None, "from", kind))
+        other = next(p for k, p in valid.items() if k != kind)
+        argv = [kind, "--from", str(other)]
+        lines.append(Line(cli_id(argv), argv, MUST_REFUSE, lambda: None, "from", kind))
+        argv = [kind, "--from", str(path), "--json", str(path)]  # would overwrite its input
+        lines.append(
+            Line(cli_id(argv), argv, MUST_REFUSE, _unchanged(path, path.read_text()), "from", kind)
+        )
+    return lines
+
+
+#: command -> run parameters that --from would ignore, with a value each
+RUN_PARAMETERS = {
+    "fd": [
+        ("--a", "1/2"),
+        ("--v", "1"),
+        ("--length", "6"),
+        ("--densities", "1/3"),
+        ("--starts", "free"),
+        ("--seeds", "1"),
+        ("--seed", "0"),
+        ("--max-work", "1000"),
+        ("--scheduler", "tcp://127.0.0.1:8786"),
+    ],
+    "hysteresis": [
+        ("--a", "1/2"),
+        ("--v", "1"),
+        ("--length", "6"),
+        ("--protocol", "gentle"),
+        ("--seed", "0"),
+        ("--seeds", "1"),
+        ("--max-work", "1000"),
+        ("--scheduler", "tcp://127.0.0.1:8786"),
+    ],
+    "atlas": [
+        ("--a", "1/2"),
+        ("--v", "2"),
+        ("--max-length", "3"),
+        ("--max-work", "1000"),
+        ("--scheduler", "tcp://127.0.0.1:8786"),
+    ],
+}
+
+SCHEDULERS = [
+    "foo://127.0.0.1:1",
+    "tcp://127.0.0.1",
+    "tcp://127.0.0.1:x",
+    "tcp://127.0.0.1:0",
+    "tcp://127.0.0.1:65536",
+    "tcp://:8786",
+    "tcp://",
+    "://127.0.0.1:1",
+    "127.0.0.1:8786",
+    "",
+    " ",
+    "tls://127.0.0.1:1",
+    "ucx://127.0.0.1:1",
+    "inproc://x",
+    "ws://127.0.0.1:1",
+    "tcp://127.0.0.1:1",
+    "tcp://[::1]:1",
+    "tcp://127.0.0.1:1/path",
+    "tcp://127.0.0.1:99999999999",
+    "tcp://\u0663:1",
+    "tcp://a b:1",
+]
+
+PROVE_IGNORED = [
+    ["prove", "--list", "num-part"],
+    ["prove", "--list", "--json", "@OUT"],
+    ["prove", "--list", "--quiet"],
+    ["prove", "--search-only"],
+    ["prove", "num-part", "--search-only"],
+    ["prove", "--write-manifest", "--json", "@OUT"],
+    ["prove", "--write-manifest", "num-part"],
+]
+
+
+def option_lines(folder: _Path, valid: dict[str, _Path]) -> list[Line]:
+    """Options that would be ignored (refused), scheduler addresses (refused at once,
+    with no connection), fd's default densities for every small L (chosen to fit L)."""
+    lines: list[Line] = []
+    for kind, params in RUN_PARAMETERS.items():
+        for option, value in params:
+            argv = [kind, "--from", str(valid[kind]), option, value]
+            lines.append(Line(cli_id(argv), argv, MUST_REFUSE, lambda: None, "ignored", kind))
+        for address in SCHEDULERS:
+            base = OUTPUT_COMMANDS[kind][0]
+            argv = [*base, "--scheduler", address]
+            lines.append(Line(cli_id(argv), argv, MUST_REFUSE, lambda: None, "scheduler", kind))
+    for argv in PROVE_IGNORED:
+        argv = [str(folder / "p.json") if a == "@OUT" else a for a in argv]
+        lines.append(Line(cli_id(argv), argv, MUST_REFUSE, lambda: None, "ignored", "prove"))
+    for length in (1, 2, 3, 4, 5, 7, 10, 20, 25, 49, 50, 51, 99):
+        argv = ["fd", "--length", str(length), "--starts", "jammed"]
+        expect = MUST_REFUSE if length == 1 else MUST_ACCEPT
+        lines.append(Line(cli_id(argv), argv, expect, lambda: None, "defaults", "fd"))
+    return lines
+
+
+def report_lines(folder: _Path, valid: dict[str, _Path]) -> list[Line]:
+    """blank-traffic report: every table with files of every kind."""
+    lines: list[Line] = []
+    broken = folder / "report-broken.json"
+    broken.write_text(valid["fd"].read_text()[:100])
+    files = {
+        "fd": (str(valid["fd"]), {"starts", "starts-figure"}),
+        "hysteresis": (str(valid["hysteresis"]), {"loops"}),
+        "atlas": (str(valid["atlas"]), set()),
+        "missing": (str(folder / "none.json"), set()),
+        "folder": (str(folder), set()),
+        "truncated": (str(broken), set()),
+        "empty name": ("", set()),
+    }
+    for table in ("loops", "starts", "starts-figure"):
+        argv = ["report", table]
+        lines.append(Line(cli_id(argv), argv, MUST_REFUSE, lambda: None, "report", "report"))
+        for name, (path, good) in files.items():
+            for count in (1, 2):
+                if table == "starts-figure":
+                    picture = folder / f"sf-{name}-{count}.png"
+                    argv = ["report", table, str(picture), *[path] * count]
+                    ok = table in good
+                    after = (
+                        (lambda p=picture: None)
+                        if ok
+                        else (lambda p=picture: "written" if p.exists() else None)
+                    )
+                else:
+                    argv = ["report", table, *[path] * count]
+                    ok, after = table in good, (lambda: None)
+                if table == "starts-figure" and ok and count == 2:
+                    continue  # one drawing is enough
+                lines.append(
+                    Line(
+                        cli_id(argv),
+                        argv,
+                        MUST_ACCEPT if ok else MUST_REFUSE,
+                        after,
+                        "report",
+                        "report",
+                    )
+                )
+        if table == "starts-figure":
+            for bad in ("x.jpg", "noext", "-", "", str(folder)):
+                argv = ["report", table, bad, str(valid["fd"])]
+                lines.append(
+                    Line(cli_id(argv), argv, MUST_REFUSE, lambda: None, "report", "report")
+                )
+    argv = ["report", "starts-figure", str(valid["fd"]), str(valid["fd"])]  # OUT is the input
+    lines.append(
+        Line(
+            cli_id(argv),
+            argv,
+            MUST_REFUSE,
+            _unchanged(valid["fd"], valid["fd"].read_text()),
+            "report",
+            "report",
+        )
+    )
+    return lines
+
+
+#: Bad text in the slots of the new commands' templates (with BAD_TEXT).
+EDGE_TEMPLATES: list[tuple[list[str], list[int]]] = [
+    (
+        [
+            "fd",
+            "--length",
+            "6",
+            "--densities",
+            "1/3",
+            "--starts",
+            "jammed,free",
+            "--max-work",
+            "1000000",
+        ],
+        [2, 4, 6, 8],
+    ),
+    (
+        [
+            "hysteresis",
+            "--length",
+            "5",
+            "--protocol",
+            "random",
+            "--seeds",
+            "2",
+            "--max-work",
+            "1000000",
+        ],
+        [2, 4, 6, 8],
+    ),
+    (
+        ["atlas", "--a", "1/3", "--v", "3/2", "--max-length", "2", "--max-work", "1000000"],
+        [2, 4, 6, 8],
+    ),
+    (["report", "loops", "@HY"], [2]),
+    (["report", "starts", "@FD"], [2]),
+]
+
+
+def edge_template_lines(valid: dict[str, _Path]) -> list[Line]:
+    lines = []
+    for template, slots in EDGE_TEMPLATES:
+        base = [
+            str(valid["hysteresis"]) if a == "@HY" else str(valid["fd"]) if a == "@FD" else a
+            for a in template
+        ]
+        for slot in slots:
+            for value in BAD_TEXT:
+                argv = list(base)
+                argv[slot] = value
+                lines.append(Line(cli_id(argv), argv, EITHER, lambda: None, "bad text", base[0]))
+    return lines
+
+
+def family_lines(folder: _Path) -> list[Line]:
+    valid = _valid_outputs(folder)
+    return (
+        output_lines(folder)
+        + from_lines(folder, valid)
+        + option_lines(folder, valid)
+        + report_lines(folder, valid)
+        + edge_template_lines(valid)
+    )
+
+
+def _line_failures(lines: list[Line], results: list[tuple[str, float]]) -> dict[str, str]:
+    calls = [Call(f"[{line.family}] {line.id}", lambda: None, line.expect) for line in lines]
+    return failures(calls, results)
+
+
+def _counts(lines: list[Line]) -> dict[str, int]:
+    counts: dict[str, int] = {}
+    for line in lines:
+        key = f"{line.family}/{line.command}"
+        counts[key] = counts.get(key, 0) + 1
+    return counts
+
+
+def test_cli_families(warm: None, tmp_path: Any) -> None:
+    """The families of issue 17 (outputs, --from, ignored options, schedulers, report,
+    bad text in the new commands): at least 1000 lines, every subcommand with outputs."""
+    pytest.importorskip("matplotlib")
+    lines = family_lines(tmp_path)
+    assert len(lines) >= 1000, len(lines)
+    assert {line.command for line in lines} >= {*OUTPUT_COMMANDS, "report"}
+    results = run_isolated([lambda line=line: _run_line(line) for line in lines], cwd=str(tmp_path))
+    _report(_line_failures(lines, results), OPEN_CLI, "CLI families")
+
+
+SMOKE = [
+    (["fd", "--length", "6", "--densities", "1/3", "--json", "-"], 0),
+    (["fd", "--length", "6", "--densities", "1/3", "--json", "/dev/stdout"], 0),
+    (["fd", "--length", "6", "--scheduler", "tls://127.0.0.1:1"], 2),
+    (["report", "loops"], 2),
+]
+
+
+@pytest.mark.parametrize(("argv", "status"), SMOKE)
+def test_subprocess_smoke(argv: list[str], status: int, tmp_path: Any) -> None:
+    """The entry point itself, stdout a pipe: --json - and /dev/stdout give the JSON
+    alone on stdout (a reader like jq parses it), errors one line and status 2."""
+    done = _subprocess.run(
+        [_sys.executable, "-m", "blank_traffic", *argv],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=tmp_path,
+    )
+    assert done.returncode == status, done.stderr
+    if status == 0:
+        assert json.loads(done.stdout)["kind"] == "blank-traffic fd"
+    else:
+        assert done.stderr.count("\n") == 1 and "Traceback" not in done.stderr
+    assert os.listdir(tmp_path) == []
+
+
+# --- issue 17: the API of the constructions, experiments, outputs, strategies ------------
+
+
+def _loops(paths: object) -> object:
+    return _report_module.loops(paths)  # type: ignore[arg-type]
+
+
+EDGE_API: dict[str, tuple[Callable[..., object], tuple, dict]] = {
+    "constructions.start": (
+        _constructions.start,
+        ("random", Fraction(1, 2), 8, A),
+        {"v": 1, "seed": 0},
+    ),
+    "constructions.free": (_constructions.free, (Fraction(1, 4), 8), {"v": 1}),
+    "constructions.jammed": (_constructions.jammed, (Fraction(1, 2), 8), {}),
+    "constructions.random": (_constructions.random, (Fraction(1, 2), 8, 0), {}),
+    "constructions.random_velocities": (
+        _constructions.random_velocities,
+        (Fraction(1, 2), 8, 0, A),
+        {"v": 1},
+    ),
+    "constructions.perturbed": (_constructions.perturbed, (Fraction(1, 4), 8, A), {"v": 1}),
+    "constructions.perturbation": (_constructions.perturbation, (X, A), {"v": 1}),
+    "constructions.instability_sites": (_constructions.instability_sites, (X, A), {"v": 1}),
+    "common.ring_count": (_common.ring_count, (Fraction(1, 3), 9), {}),
+    "common.parse_densities": (_common.parse_densities, ("1/3,1/2",), {}),
+    "common.fd_values": (_common.fd_values, (Fraction(1, 3), A, Fraction(1)), {}),
+    "fd.fundamental_diagram_experiment": (
+        _fd.fundamental_diagram_experiment,
+        (A, 1, 6, [Fraction(1, 3)], ["jammed"]),
+        {"seeds": 1, "seed0": 0},
+    ),
+    "hysteresis.hysteresis_experiment": (
+        _hysteresis.hysteresis_experiment,
+        (A, 1, 4, "gentle", [0]),
+        {},
+    ),
+    "hysteresis.Sweep": (_hysteresis.Sweep, (A, Fraction(1), 5), {}),
+    "atlas.atlas_experiment": (_atlas.atlas_experiment, (A, 2, 2), {}),
+    "sweep.check_scheduler": (_sweep.check_scheduler, ("tcp://127.0.0.1:8786",), {}),
+    "output.check_writable": (_output.check_writable, ("out.json", "--json"), {}),
+    "output.write_json": (_output.write_json, ("api.json", {"a": 1}), {}),
+    "output.write_text": (_output.write_text, ("api.txt", "text"), {}),
+    "output.check_picture": (_output.check_picture, ("x.png", "--png", ["png"]), {}),
+    "strategies.rationals": (
+        _strategies.rationals,
+        (2,),
+        {"max_denominator": 12, "positive": False},
+    ),
+    "strategies.accelerations": (
+        _strategies.accelerations,
+        (),
+        {"max_value": 3, "max_denominator": 12},
+    ),
+    "strategies.velocities": (_strategies.velocities, (A, Fraction(1), 2), {"max_denominator": 12}),
+    "strategies.admissible_configs": (
+        _strategies.admissible_configs,
+        (A, Fraction(1)),
+        {"boundary": "ring", "min_size": 0, "max_size": 5, "max_denominator": 12},
+    ),
+    "strategies.ring_batches": (
+        _strategies.ring_batches,
+        (),
+        {"min_rings": 1, "max_rings": 2, "min_size": 1, "max_size": 4, "max_denominator": 12},
+    ),
+    "strategies.model_inputs": (
+        _strategies.model_inputs,
+        (),
+        {"boundary": "ring", "min_size": 0, "max_size": 5, "max_denominator": 12},
+    ),
+    "strategies.max_velocities": (_strategies.max_velocities, ([1, 2],), {}),
+}
+#: The kinds of the parameters of EDGE_API (beyond KIND_OF).
+EDGE_KIND_OF = {
+    **dict.fromkeys(
+        ["family", "protocol", "scheduler", "path", "option", "text", "boundary"], "text"
+    ),
+    **dict.fromkeys(
+        [
+            "length",
+            "seed",
+            "seeds",
+            "seed0",
+            "max_length",
+            "room",
+            "min_size",
+            "max_size",
+            "max_denominator",
+            "min_rings",
+            "max_rings",
+        ],
+        "integer",
+    ),
+    **dict.fromkeys(["rho", "a", "v", "max_value"], "rational"),
+    **dict.fromkeys(["densities", "starts", "values", "formats", "data"], "list"),
+    "positive": "flag",
+}
+#: The class "list" (a list-valued parameter): None, a string, empty, bad entries.
+KINDS.setdefault(
+    "list", ["None", "str-junk", "empty-tuple", "list-of-str", "set", "dict", "object", "generator"]
+)
+#: Free labels and arguments whose odd values may be accepted (they must not crash).
+EDGE_LENIENT = {
+    ("output.check_writable", "option"),
+    ("output.check_picture", "option"),
+    ("output.write_json", "data"),
+    ("output.write_text", "text"),
+    ("output.write_text", "path"),
+    ("output.write_json", "path"),
+    ("output.check_writable", "path"),
+    ("common.parse_densities", "text"),
+    ("hysteresis.hysteresis_experiment", "seeds"),
+    ("strategies.velocities", "room"),  # None: no next particle
+    ("sweep.check_scheduler", "scheduler"),  # None: in-process
+}
+
+
+def edge_api_calls() -> list[Call]:
+    """Each function of EDGE_API: its valid call, each argument replaced by each bad value
+    of its kind, and the reproducers of issue 17, items 9 and 11."""
+    calls = []
+    for name, (fn, args, kwargs) in EDGE_API.items():
+        calls.append(
+            Call(f"{name}(valid)", lambda fn=fn, a=args, k=kwargs: fn(*a, **k), MUST_ACCEPT)
+        )
+        names = parameter_names(fn)
+        slots = [(k, names[k]) for k in range(len(args))] + [(None, key) for key in kwargs]
+        for position, param in slots:
+            kind = EDGE_KIND_OF.get(param, KIND_OF.get(param, "config"))
+            for label in KINDS[kind]:
+                make, expect = BAD_VALUES[label]
+                if kind == "list":
+                    expect = MUST_REFUSE if label in ("None", "set", "dict", "object") else EITHER
+                if (name, param) in EDGE_LENIENT and expect == MUST_REFUSE:
+                    expect = EITHER
+
+                def thunk(fn=fn, args=args, kwargs=kwargs, position=position, key=param, make=make):
+                    a, k = list(args), dict(kwargs)
+                    if position is not None:
+                        a[position] = make()
+                    else:
+                        k[key] = make()
+                    return fn(*a, **k)
+
+                calls.append(Call(f"{name}({param}={label})", thunk, expect))
+    return calls + EDGE_SPECIFIC
+
+
+EDGE_SPECIFIC: list[Call] = [
+    _c(
+        "start('jammed', 1/2, 8, a='garbage')",
+        lambda: _constructions.start("jammed", Fraction(1, 2), 8, "garbage"),
+        MUST_REFUSE,
+    ),
+    _c(
+        "start('jammed', 1/2, np.int64(8), 1/2)",
+        lambda: _constructions.start("jammed", Fraction(1, 2), np.int64(8), A),
+        MUST_ACCEPT,
+    ),
+    _c("random(1/2, 8, None)", lambda: _constructions.random(Fraction(1, 2), 8, None), MUST_REFUSE),  # type: ignore[arg-type]
+    _c("random(1/2, 8, True)", lambda: _constructions.random(Fraction(1, 2), 8, True), MUST_REFUSE),
+    _c("random(1/2, 8, -3)", lambda: _constructions.random(Fraction(1, 2), 8, -3), MUST_REFUSE),
+    _c(
+        "perturbation([-2, 0], 1/2)",
+        lambda: _constructions.perturbation([Fraction(-2), Fraction(0)], A),
+        MUST_REFUSE,
+    ),
+    _c("free(1/2, 10**12)", lambda: _constructions.free(Fraction(1, 2), 10**12), MUST_REFUSE),
+    _c("ring_count(0, 10)", lambda: _common.ring_count(0, 10), MUST_REFUSE),
+    _c("ring_count(1/2, 0)", lambda: _common.ring_count(Fraction(1, 2), 0), MUST_REFUSE),
+    _c("atlas_experiment(1/2, 2, 0)", lambda: _atlas.atlas_experiment(A, 2, 0), MUST_REFUSE),
+    _c("atlas_experiment(1/2, 2, 18)", lambda: _atlas.atlas_experiment(A, 2, 18), MUST_REFUSE),
+    _c(
+        "hysteresis_experiment(length=10**6)",
+        lambda: _hysteresis.hysteresis_experiment(A, 1, 10**6, "gentle", [0]),
+        MUST_REFUSE,
+    ),
+    _c(
+        "hysteresis_experiment(seeds=[])",
+        lambda: _hysteresis.hysteresis_experiment(A, 1, 4, "random", []),
+        MUST_REFUSE,
+    ),
+    _c(
+        "fd(seeds=10**30)",
+        lambda: _fd.fundamental_diagram_experiment(A, 1, 6, [Fraction(1, 3)], ["random"], 10**30),
+        MUST_REFUSE,
+    ),
+    _c(
+        "Sweep(1/2, 1, 3) remove on empty",
+        lambda: _hysteresis.Sweep(A, Fraction(1), 3).remove_gentle(),
+        MUST_REFUSE,
+    ),
+    _c(
+        "Sweep(1/2, 1, 3) remove_random on empty",
+        lambda: _hysteresis.Sweep(A, Fraction(1), 3).remove_random(__import__("random").Random(0)),
+        MUST_REFUSE,
+    ),
+    _c(
+        "Sweep(1/2, 1, 3) settle on empty",
+        lambda: _hysteresis.Sweep(A, Fraction(1), 3).settle(),
+        MUST_REFUSE,
+    ),
+    _c("Sweep full then add", lambda: _sweep_full_then_add(), MUST_REFUSE),
+    _c(
+        "spec.lifetime(J, 5, 6, 1/2, v=1/2, horizon=10**12)",
+        lambda: spec.lifetime(spec.parse(".....00", A), 5, 6, A, v=A, horizon=10**12),
+        MUST_ACCEPT,
+    ),
+    _c(
+        "impl.Ring.from_arrays([], [], 0, 1).n_jams()",
+        lambda: impl.Ring.from_arrays([], [], 0, 1).n_jams(),
+        MUST_ACCEPT,
+    ),
+    _c("strategies.rationals(-1)", lambda: _strategies.rationals(-1), MUST_REFUSE),
+    _c(
+        "strategies.rationals(0, positive=True)",
+        lambda: _strategies.rationals(0, positive=True),
+        MUST_REFUSE,
+    ),
+    _c("strategies.rationals('x')", lambda: _strategies.rationals("x"), MUST_REFUSE),  # type: ignore[arg-type]
+    _c(
+        "sweep.sweep(abs, [1], 'tcp://127.0.0.1:1')",
+        lambda: _sweep.sweep(abs, [1], "tcp://127.0.0.1:1"),
+        MUST_REFUSE,
+    ),
+    _c(
+        "sweep.sweep(abs, [1], 'tls://127.0.0.1:1')",
+        lambda: _sweep.sweep(abs, [1], "tls://127.0.0.1:1"),
+        MUST_REFUSE,
+    ),
+    _c("report.loops(['/nonexistent'])", lambda: _loops(["/nonexistent"]), MUST_REFUSE),
+]
+
+
+def _sweep_full_then_add() -> None:
+    state = _hysteresis.Sweep(A, Fraction(1), 3)
+    for _ in range(3):
+        state.add_gentle()
+    state.add_gentle()
+
+
+def test_api_families(warm: None, tmp_path: Any) -> None:
+    calls = edge_api_calls()
+    assert len(calls) >= 300, len(calls)
+    results = run_isolated([lambda c=c: classify_api(c.run) for c in calls], cwd=str(tmp_path))
+    _report(failures(calls, results), OPEN_API, "API families")
+
+
+def test_the_suite_carries_1000_cli_lines_and_1000_api_calls(tmp_path: Any) -> None:
+    """Issue 17's count: the campaign's CLI lines and API calls, over every subcommand and
+    the public modules (counted, not run, here)."""
+    from blank_traffic.cli import EXTENSIONS
+
+    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+        lines = family_lines(tmp_path)
+    argvs = cli_calls() + VALID_CLI + [line.argv for line in lines]
+    assert len(argvs) >= 1000 and len(api_calls()) + len(edge_api_calls()) >= 1000
+    commands = {argv[0] for argv in argvs if argv}
+    assert {name for name, _ in EXTENSIONS} - {"search"} <= commands  # search: the lead's
+    modules = {c.id.split("(")[0].split(".")[0] for c in api_calls() + edge_api_calls()}
+    assert {
+        "spec",
+        "impl",
+        "constructions",
+        "common",
+        "fd",
+        "hysteresis",
+        "atlas",
+        "sweep",
+        "output",
+        "strategies",
+    } <= modules
