@@ -215,6 +215,7 @@ def e12(boundary: str, a: Fraction, v: Fraction, test: Test) -> bool:
     return any(
         spec.n_particles(x, n, m) != ceil(Fraction(weight, w))
         for n, m, weight in test["expected"].get("weights", [])
+        if x[m] >= 0
     )
 
 

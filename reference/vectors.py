@@ -164,8 +164,9 @@ def jam_details(x: Config, a: Fraction, v: Fraction) -> list[dict[str, Any]]:
 
 
 def weight_rows(x: Config, a: Fraction) -> list[list[int]]:
-    """[0, m, W(x[0, m])] (eq:weight-seg) for every particle site m."""
-    return [[0, m, spec.weight(x, 0, m, a)] for m, xm in enumerate(x) if xm >= 0]
+    """[0, m, W(x[0, m])] (eq:weight-seg) for every site m of the window (at a hole m,
+    w(x_m) = w(-1) = 0 by (e:weight))."""
+    return [[0, m, spec.weight(x, 0, m, a)] for m in range(len(x))]
 
 
 def dynamics_test(x: Config, a: Fraction, v: Fraction, boundary: str) -> dict[str, Any]:
@@ -583,7 +584,8 @@ NOTES = {
         "k = -infinity, weightPrinted its weight (the left tail x[min(n, 0), m] for null); "
         "basinShifted, weightShifted the same with (eq:life-cond) shifted (E7, right for "
         "1/2 <= a <= 1 only); "
-        "weights [0, m, W(x[0, m])] (eq:weight-seg) at every particle site m."
+        "weights [0, m, W(x[0, m])] (eq:weight-seg) at every site m of the window (w(-1) = 0 "
+        "at a hole)."
     ),
     "signed.json": (
         "signed velocities on Z: x is a list of site:velocity tokens. literal and figure "

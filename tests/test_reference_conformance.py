@@ -78,11 +78,16 @@ MISBEHAVIOURS = {
         "exited with status 3 (about to crash)",
     ),
     "hang": ("time.sleep(60)", "timeout", "no response within 0.5 s"),
-    "garbage": ("print('hello, world', flush=True); continue", "garbage", "not a JSON response"),
+    # a line that is not JSON is skipped (said once), so a request never answered times out
+    "garbage": (
+        "print('hello, world', flush=True); continue",
+        "timeout",
+        "diagnostics belong on stderr",
+    ),
     "wrong-id": (
         "print(json.dumps({'id': 'x', 'result': []}), flush=True); continue",
         "garbage",
-        "response without id",
+        "response with id 'x'",
     ),
     "wrong": (
         "print(json.dumps({'id': req['id'], 'result': [[0, 0]]}), flush=True); continue",

@@ -247,3 +247,17 @@ def test_the_gaps_of_issue_20_are_closed(docs: dict[str, dict]) -> None:
         if name == "line.json" and t["expected"]["weights"] and "WRoundsUp" in t["flags"]
     )
     assert widths[2] >= 100 and widths[3] >= 100, widths
+
+
+def test_the_corrected_basin_is_the_first_site_the_dynamics_collects(
+    docs: dict[str, dict],
+) -> None:
+    """docs/CONFORMANCE.md says the corrected basin (E7) is easiest computed from the
+    dynamics: on every vector it is the smallest site of basinByDynamics."""
+    pairs = [
+        (d["basinCorrected"], min(d["basinByDynamics"]))
+        for _, _, t in all_tests(docs)
+        for d in t["expected"].get("jamDetails", [])
+        if "basinCorrected" in d
+    ]
+    assert len(pairs) >= 400 and all(k == first for k, first in pairs)
