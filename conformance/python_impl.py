@@ -40,7 +40,7 @@ Config = tuple  # one entry per site: None for a hole, else the velocity (a Frac
 
 def read_config(text: str) -> Config:
     """A configuration from its tokens: ``.`` or ``-1`` a hole, else a rational >= 0."""
-    out = []
+    out: list[Fraction | None] = []
     for token in text.split():
         if token in (".", "-1"):
             out.append(None)
@@ -101,7 +101,7 @@ def time_average_velocity(x: Config, a: Fraction, v: Fraction) -> Fraction:
     eventually periodic; over one period p it moves the N particles D sites in all, and
     then every particle's limit is D / (N p)."""
     seen: dict[Config, int] = {}
-    orbit = []
+    orbit: list[Config] = []
     while x not in seen:
         if len(orbit) > 10**6:
             raise ValueError("no period within 10^6 steps")

@@ -18,7 +18,9 @@ def register_vectors(parser: argparse.ArgumentParser) -> None:
         "paper's labels."
     )
     sub = parser.add_subparsers(dest="vectors_command", required=True)
-    gen = sub.add_parser("generate", help="write ring.json, line.json, signed.json, schema.json")
+    gen = sub.add_parser(
+        "generate", help="write ring.json, line.json, signed.json (schema.json is kept by hand)"
+    )
     gen.description = "Regenerate the conformance vectors from the spec (deterministic)."
     gen.add_argument(
         "--out", default="vectors", help="folder to write into (default: vectors, must exist)"
