@@ -219,10 +219,10 @@ MUTANTS = (
         "    bound = floor(1 / a) * (m + 1)\n    count",
     ),
     Mutant(
-        "basin_leaders_only",
-        "the basin by dynamics collects only J(t)'s leading particles",
-        "        members.update(ranks[s] for s in range(start, lead + 1))",
-        "        members.update(ranks[s] for s in range(lead, lead + 1))",
+        "basin_only_the_jam",
+        "the basin by dynamics is J(0) alone (the particles that join later are left out)",
+        "    for state, start, lead in jam_history(x, n, m, a, v):",
+        "    for state, start, lead in list(jam_history(x, n, m, a, v))[:1]:",
     ),
 )
 

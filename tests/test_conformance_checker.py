@@ -6,6 +6,7 @@ the one-line refusals of bad arguments and broken vector files."""
 
 from __future__ import annotations
 
+import io
 import json
 import subprocess
 import sys
@@ -289,3 +290,21 @@ def test_broken_vector_files_are_one_line_errors(capsys, tmp_path: Path, content
     (tmp_path / "line.json").write_text(content)
     code, _, err = conformance(capsys, "--vectors", str(tmp_path), "--", "true")
     assert code == 2 and err.count("\n") == 1 and "line.json" in err, err
+
+
+def test_progress_only_on_a_terminal(capsys, tmp_path: Path, monkeypatch) -> None:
+    """No progress line when stderr is not a terminal (a CI log); on a terminal a line
+    that is rewritten in place ("\\r"), cleared before a failure is printed."""
+    code, _, err = conformance(capsys, "--only", "Fig4", "--", *fake(tmp_path))
+    assert code == 0 and err == ""
+
+    class Terminal(io.StringIO):
+        def isatty(self) -> bool:
+            return True
+
+    screen = Terminal()
+    monkeypatch.setattr(sys, "stderr", screen)
+    code = main(["conformance", "--only", "Fig4", "--", *fake(tmp_path, before=WRONG_STEP)])
+    assert code == 1
+    text = screen.getvalue()
+    assert "\r9/9 tests, 9 failing" in text and "\r\033[K" in text

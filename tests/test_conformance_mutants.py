@@ -41,7 +41,8 @@ def cases() -> dict[str, C.Case]:
 def detection_table() -> dict[str, tuple[int, list[str]]]:
     """mutant -> (count, named ids) from the table of docs/CONFORMANCE.md."""
     rows = {}
-    for line in DOC.read_text(encoding="utf-8").splitlines():
+    section = DOC.read_text(encoding="utf-8").split("## The mutation study", 1)[1]
+    for line in section.split("\n## ", 1)[0].splitlines():
         match = re.match(r"^\| `(\w+)` \| .* \| (\d+) \| (.*) \|$", line)
         if match:
             ids = re.findall(r"`(\w+\.json#\d+)`", match.group(3))

@@ -11,12 +11,12 @@ from fractions import Fraction as F
 from pathlib import Path
 
 import pytest
-
-from blank_traffic.cli import main
 from blank_traffic.search import engines
 from blank_traffic.search.claims import Claim, Domain
 from blank_traffic.search.registry import BY_ID
 from blank_traffic.spec import ModelError
+
+from blank_traffic.cli import main
 
 MODULE = """
 import random
