@@ -30,6 +30,7 @@ from blank_traffic.spec import (
     jams,
     lifetime_by_theorem,
     render,
+    w,
 )
 
 from . import certificate as cert
@@ -48,7 +49,7 @@ def lemma_machine(a: Fraction, rule: str = "corrected", **changes: Any) -> Machi
     """The one-step lemma behind Theorem 2.1: reader 0 BA(J) in x, reader 1 BA(J(1)) in
     T x, both under ``rule``; the claim dW = -1, and W = 1 when J(1) is empty."""
     look = 2 if rule == "corrected" else 3
-    w0 = cert.wof(Machine(a, (rule, rule), 1, (-1,), (1,)), 0)
+    w0 = w(0, a)
     base = Machine(
         a, (rule, rule), 1, (-1,), (1,), 6 * w0 + 6, 3 * w0 + 3, 2 * w0 + 2, 3 * w0, look
     )
@@ -58,13 +59,17 @@ def lemma_machine(a: Fraction, rule: str = "corrected", **changes: Any) -> Machi
 def theorem_machine(a: Fraction, rule: str = "printed") -> Machine:
     """Theorem 2.1 under ``rule`` against the corrected basin: dW = W(BA_rule) -
     W(BA_corrected) must be 0 (tau = W(BA_corrected) is the proved theorem)."""
-    w0 = cert.wof(Machine(a, ("corrected", rule), 0, (0,), ()), 0)
+    w0 = w(0, a)
     return Machine(a, ("corrected", rule), 0, (0,), (), 6 * w0 + 6, 3 * w0 + 3, 2, 2, 2)
+
+
+#: Counter bounds that no bounded search reaches: the machine is then exact.
+EXACT = 10**8
 
 
 def exact(m: Machine) -> Machine:
     """The same automaton without abstraction (unbounded counters): for bounded lengths."""
-    return replace(m, low=None, high=None, off=cert.INF, dw=cert.INF)
+    return replace(m, low=EXACT, high=EXACT, off=cert.INF, dw=cert.INF)
 
 
 @dataclass(frozen=True)

@@ -1,18 +1,12 @@
 """Every-length proofs of Theorem 2.1 (t:life-time) on the velocity grid: the product
-automaton of T (e:maps) with two basin readers, and the checker of its certificates
-(docs/PROOFS.md).  Imports only the standard library and the spec.
+automaton of T (e:maps) with two basin readers, and the checker of its certificates.
+Imports only the standard library and the spec; docs/PROOFS.md explains it all.
 
-A word is a line window x_0 .. x_{L-1} over {hole, 0, 1/q, ..., 1} (a = p/q, v = 1) with
-one site marked: the last site m of the jam J = x[n, m] the claim is about.  It is read
-right to left; the state keeps the last ``look + 1`` symbols, so site j is processed with
-x_{j+1}, x_j, ..., x_{j-look} in view and (T x)_j = T(x_{j-1}, x_j, x_{j+1}) is one call of
-spec.step on three sites.  Reader 0 computes BA(J) in x, reader 1 BA(J) in x (track 0) or
-BA(J(1)) in T x (track 1), each under a reading of spec.BASIN_CONDITIONS, with counters
-R = N_h(x[j, m]) - W(current basin).  The state keeps R of one reader (``base``, abstracted
-to LOW < -low or HIGH > high), the other's offset exactly, and dW = W_1 - W_0.  The claim:
-dW in ``allowed`` and, when J(1) is empty, W_0 in ``base`` (Theorem 2.1's lemma: allowed
-(-1,), base (1,)).  Anything the abstraction cannot decide goes to OVERFLOW, so an explored
-automaton without VIOLATION or OVERFLOW proves the claim for every length.
+A word is a line window over {hole, 0, 1/q, ..., 1} (a = p/q, v = 1) with the last site m
+of one jam J marked, read right to left.  Reader 0 computes BA(J) in x, reader 1 BA(J) in
+x (track 0) or BA(J(1)) in T x (track 1), under readings of spec.BASIN_CONDITIONS.  The
+claim: W_1 - W_0 in ``allowed``; when J(1) is empty, W_0 in ``base``.  Whatever the
+abstraction cannot decide is OVERFLOW: no VIOLATION or OVERFLOW reachable is a proof.
 """
 
 from __future__ import annotations
@@ -22,9 +16,8 @@ import json
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import cache
-from math import ceil
 
-from blank_traffic.spec import BASIN_CONDITIONS, HOLE, step
+from blank_traffic.spec import BASIN_CONDITIONS, HOLE, step, w
 
 FORMAT = "blank-traffic-certificate/1"
 SAFE, VIOLATION, OVERFLOW = (1,), (2,), (3,)
@@ -43,28 +36,24 @@ class CertificateError(Exception):
 
 @dataclass(frozen=True)
 class Machine:
-    """The automaton's parameters; low = high = None is the exact (unabstracted) machine,
-    ``audit`` keeps running to the end (no early decisions) so that W can be read off."""
+    """The automaton's parameters: counters exact in -low..high; ``audit`` keeps running to
+    the end (no early decisions) so that the final W can be read off."""
 
     a: Fraction
     rules: tuple[str, str]
     track2: int
     allowed: tuple[int, ...]
     base: tuple[int, ...]
-    low: int | None = 24
-    high: int | None = 12
-    off: int = 8
-    dw: int = 16
-    look: int = 2
+    low: int
+    high: int
+    off: int
+    dw: int
+    look: int
     audit: bool = False
 
     @property
     def q(self) -> int:
         return self.a.denominator
-
-    @property
-    def cap(self) -> int:
-        return INF if self.audit else max(self.base, default=0) + 1
 
 
 def value(m: Machine, k: int) -> Fraction:
@@ -76,9 +65,10 @@ def slow(m: Machine, k: int) -> bool:
     return 0 <= k < m.q
 
 
+@cache
 def wof(m: Machine, k: int) -> int:
-    """(e:weight) w(x) = ceil((1 - x)/a) for a particle."""
-    return ceil((1 - value(m, k)) / m.a)
+    """(e:weight) w(x) of a particle, by spec.w."""
+    return w(value(m, k), m.a)
 
 
 @cache
@@ -99,23 +89,17 @@ def initial(m: Machine) -> State:
 
 
 def interval(m: Machine, b: int) -> tuple[int, int]:
-    if m.low is not None and b <= -m.low - 1:
-        return (-INF, -m.low - 1)
-    if m.high is not None and b >= m.high + 1:
-        return (m.high + 1, INF)
-    return (b, b)
+    """The concrete values of the abstract value b: LOW = -low - 1, HIGH = high + 1."""
+    return (-INF, b) if b < -m.low else ((b, INF) if b > m.high else (b, b))
 
 
 def abstract(m: Machine, lo: int, hi: int) -> list[int]:
     """The abstract values of the concrete values lo..hi."""
-    if m.low is None or m.high is None:
-        return [lo] if lo == hi else []
     out = list(range(max(lo, -m.low), min(hi, m.high) + 1))
     return out + [-m.low - 1] * (lo <= -m.low - 1) + [m.high + 1] * (hi >= m.high + 1)
 
 
-def late(iv: tuple[int, int], wq: int) -> bool | None:
-    """The corrected test R + w(x_q) > 0 (q arrives too late), None if undecided."""
+def late(iv: tuple[int, int], wq: int) -> bool | None:  # the corrected test R + w(x_q) > 0
     return True if iv[0] + wq > 0 else (False if iv[1] + wq <= 0 else None)
 
 
@@ -144,7 +128,7 @@ def successors(m: Machine, state: State, sym: Symbol) -> set[State]:
 
     ph = [ph1, ph2]
     both = ph1 in (JAM, SCAN) and ph2 in (JAM, SCAN)
-    rs: list[tuple[str, int] | None] = [("b", 0), ("b", off if both else 0)]
+    rs = [("b", 0), ("b", off if both else 0)]
     iv0 = interval(m, base)
     gain = [0, 0]
     for r in (0, 1):
@@ -156,14 +140,14 @@ def successors(m: Machine, state: State, sym: Symbol) -> set[State]:
             else:
                 ph[r] = WAIT1 if slow(m, y(track, 1)) else NONE
         rv = rs[r]
-        ivr = (iv0[0] + rv[1], iv0[1] + rv[1]) if rv is not None else iv0
+        ivr = (iv0[0] + rv[1], iv0[1] + rv[1])
         if start:
             gain[r] = wof(m, y0)
             rs[r], ph[r] = ("x", -gain[r]), JAM
         elif ph[r] == JAM or (ph[r] == SCAN and y0 >= 0 and look_back is not None):
             gain[r] = wof(m, 0)
         elif ph[r] == SCAN and y0 < 0:
-            rs[r] = (rv[0], rv[1] + 1) if rv is not None else None
+            rs[r] = (rv[0], rv[1] + 1)
         elif ph[r] == SCAN:
             t = late(ivr, wof(m, y0))
             if t is None:
@@ -172,35 +156,31 @@ def successors(m: Machine, state: State, sym: Symbol) -> set[State]:
                 ph[r] = DONE
             else:
                 gain[r] = wof(m, 0)
-        if gain[r] and not start and rv is not None:
+        if gain[r] and not start:
             rs[r] = (rv[0], rv[1] - gain[r])
         if ph[r] == JAM and not slow(m, y(track, 1)):
             ph[r] = SCAN  # j = n, the jam's first site
-        if look_back is not None and ph[r] == SCAN and rs[r] is not None:
-            cur = rs[r]
-            t = hits((cur[1], cur[1]) if cur[0] == "x" else (iv0[0] + cur[1], iv0[1] + cur[1]))
+        if look_back is not None and ph[r] == SCAN:
+            t = hits(exact_iv(rs[r], iv0))
             if t is None:
                 return {OVERFLOW}
             back = zip((1, 2), look_back, strict=True)
             if t and all(value(m, y(track, i)) < 1 - c * m.a for i, c in back):
                 ph[r] = DONE  # (eq:life-cond), or its shifted reading
-    return settle(m, state, window, pos, ph, rs, iv0, dw + gain[1] - gain[0], w1 + gain[0])
+    return settle(m, (window, pos, ph, rs, iv0), dw + gain[1] - gain[0], w1 + gain[0])
 
 
-def settle(
-    m: Machine,
-    state: State,
-    window: tuple[int, ...],
-    pos: int,
-    ph: list[int],
-    rs: list[tuple[str, int] | None],
-    iv0: tuple[int, int],
-    dw: int,
-    w1: int,
-) -> set[State]:
-    """The early decisions, then the new base (abstracted) and offset."""
+def exact_iv(rv: tuple[str, int], iv0: tuple[int, int]) -> tuple[int, int]:
+    """The concrete values of a counter: exact ("x", v), or the old base plus a shift."""
+    return (rv[1], rv[1]) if rv[0] == "x" else (iv0[0] + rv[1], iv0[1] + rv[1])
+
+
+def settle(m: Machine, site: tuple, dw: int, w1: int) -> set[State]:
+    """Early decisions, then the new base and offset; ``site`` = (window, mark, phases,
+    counters, interval of the old base)."""
+    window, pos, ph, rs, iv0 = site
     run = [p in (JAM, SCAN) for p in ph]
-    w1 = min(w1, m.cap)
+    w1 = min(w1, INF if m.audit else max(m.base, default=0) + 1)
     if not m.audit:
         if ph[0] == DONE and ph[1] in (DONE, NONE):
             return {VIOLATION if final_bad(m, ph[1], w1, dw) else SAFE}
@@ -212,28 +192,19 @@ def settle(
             return {VIOLATION}
     mark = -2 if pos == m.look else pos
 
-    def exact(rv: tuple[str, int]) -> int | None:
-        return rv[1] if rv[0] == "x" else (iv0[0] + rv[1] if iv0[0] == iv0[1] else None)
-
     off, lead = 0, next((rs[r] for r in (0, 1) if run[r]), None)
     if run[0] and run[1]:
         r0, r1 = rs[0], rs[1]
-        assert r0 is not None and r1 is not None
         if r0[0] == r1[0] == "b":
             off = r1[1] - r0[1]
         else:
-            e0, e1 = exact(r0), exact(r1)
-            if e0 is None or e1 is None:
+            (lo0, hi0), (lo1, hi1) = exact_iv(r0, iv0), exact_iv(r1, iv0)
+            if lo0 != hi0 or lo1 != hi1:
                 return {OVERFLOW}
-            off = e1 - e0
+            off = lo1 - lo0
         if not m.audit and (abs(off) > m.off or abs(dw) > m.dw):
             return {OVERFLOW}
-    if lead is None:
-        bases = [0]
-    elif lead[0] == "x":
-        bases = abstract(m, lead[1], lead[1])
-    else:
-        bases = abstract(m, iv0[0] + lead[1], iv0[1] + lead[1])
+    bases = [0] if lead is None else abstract(m, *(exact_iv(lead, iv0)))
     ctx = window[: m.look + 1]
     return {(0, mark, ph[0], ph[1], b, off, dw, w1, *ctx) for b in bases}
 
@@ -267,23 +238,14 @@ def finish(m: Machine, state: State) -> bool:
 
 def machine_of(data: dict) -> Machine:
     p = data["machine"]
-    return Machine(
-        Fraction(p["a"]),
-        (p["rules"][0], p["rules"][1]),
-        int(p["track2"]),
-        tuple(int(d) for d in p["allowed"]),
-        tuple(int(b) for b in p["base"]),
-        int(p["low"]),
-        int(p["high"]),
-        int(p["off"]),
-        int(p["dw"]),
-        int(p["look"]),
-    )
+    t, lo, hi, off, dw, look = (int(p[k]) for k in ("track2", "low", "high", "off", "dw", "look"))
+    allowed, base = (tuple(int(d) for d in p[k]) for k in ("allowed", "base"))
+    rules = (p["rules"][0], p["rules"][1])
+    return Machine(Fraction(p["a"]), rules, t, allowed, base, lo, hi, off, dw, look)
 
 
 def edges(m: Machine, states: list[State]) -> tuple[int, str]:
-    """(number of transitions, sha256 of the lines "i s j") over every state and symbol;
-    KeyError when a successor is not listed."""
+    """(transitions, sha256 of the lines "i s j"); KeyError: a successor not listed."""
     index = {s: i for i, s in enumerate(states)}
     digest, count = hashlib.sha256(), 0
     for i, s in enumerate(states):
@@ -318,11 +280,11 @@ def check(text: str) -> dict:
         raise CertificateError(f"malformed: {type(err).__name__} {err}") from None
     if (m.rules, m.track2, m.allowed, m.base) != expected or m.look < 2 or m.q != m.a.denominator:
         raise CertificateError(f"its automaton does not decide {data['claim']}")
-    if not 0 < m.a <= 1:
-        raise CertificateError(f"a = {m.a} is outside (0, 1]")
+    if not 0 < m.a <= 1 or not all(0 <= n <= 10**4 for n in (m.low, m.high, m.off, m.dw)):
+        raise CertificateError(f"a = {m.a} is outside (0, 1] or a bound outside 0..10^4")
     states = [tuple(s) for s in data["states"]]
-    if len(set(states)) != len(states) or states != sorted(states):
-        raise CertificateError("the states are not sorted and distinct")
+    if len(set(states)) != len(states) or states != sorted(states) or initial(m) not in states:
+        raise CertificateError("the states are not sorted and distinct with the initial one")
     if data["initial"] != states.index(initial(m)):
         raise CertificateError("the initial state is not the one listed")
     for s in states:
