@@ -74,6 +74,33 @@ class Domain:
     #: Claims about one construction of the paper: the instances for given (a, v, max_sites),
     #: listed instead of enumerated (every engine evaluates exactly these).
     construction: Callable[[Fraction, Fraction, int], tuple[Instance, ...]] | None = None
+    #: (a, k): the exhaustive engine searches this a with k sites fewer than the others (a
+    #: finer velocity grid costs more per site).
+    fewer_sites: tuple[tuple[Fraction, int], ...] = ()
+    #: Instances of the boundaries and sizes searched that ``instance_ok`` leaves out, and
+    #: why (the exhaustive engine's domain text repeats it); "" when it leaves none out.
+    excluded: str = ""
+
+    def sites_for(self, a: Fraction, sites: int) -> int:
+        """The most sites the exhaustive engine searches at ``a`` when asked for ``sites``."""
+        return sites - dict(self.fewer_sites).get(a, 0)
+
+
+@dataclass(frozen=True)
+class Variant:
+    """A sensitivity variant of a claim (mutation testing for claims, issue 18): the claim's
+    statement perturbed in a documented way (``kind``: an off-by-one in a bound, a strict
+    inequality made loose, one case dropped, a conclusion strengthened), which the claim's
+    own quick-tier domain must refute; a variant that survives means the check could not
+    tell the sentence from a wrong one.  ``holds`` is the perturbed predicate, written with
+    the spec; ``enlarged`` says how the claim's quick-tier domain was enlarged to refute it
+    ("" when the domain it had already did)."""
+
+    name: str
+    kind: str
+    text: str
+    holds: Callable[[Instance], bool]
+    enlarged: str = ""
 
 
 @dataclass(frozen=True)
@@ -95,6 +122,13 @@ class Claim:
     engines: tuple[str, ...]
     symbolic: tuple[str, ...] = ()
     batch: Callable[..., Any] | None = None
+    #: Whether an instance is a real test of the claim: its hypothesis holds and the
+    #: conclusion is not already implied by the way the instance was built (the exhaustive
+    #: result reports how many such instances it examined, ``Result.nonvacuous``).  None:
+    #: every instance counts (the default of a user's claim, which declares no hypothesis).
+    nonvacuous: Callable[[Instance], bool] | None = None
+    #: Its sensitivity variant (``Variant``); None for a user's claim.
+    variant: Variant | None = None
 
 
 @dataclass(frozen=True)
@@ -109,3 +143,9 @@ class Result:
     instances: int
     seconds: float
     counterexample: Instance | None
+    #: Exhaustive results (search.sensitivity.annotate): how many of the instances examined
+    #: are real tests of the claim (``Claim.nonvacuous``), and what the claim's sensitivity
+    #: variant met in the same domain ({"variant", "kind", "text", "verdict",
+    #: "counterexample"}; None when the claim has no variant).
+    nonvacuous: int | None = None
+    sensitivity: dict[str, Any] | None = None

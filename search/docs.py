@@ -26,9 +26,29 @@ Quick-tier results are shown (`make verify` reruns them and compares); `make sea
 runs the large tier.  Errata for the claims that fail: docs/ERRATA.md.
 
 Finite forms: *ring* = one period of a space-periodic configuration; *line* = the window of
-Z from site 0, holes elsewhere; on rings "ultimately jammed" = some state of the eventual
-cycle of T has a jam (module docstring of `search/registry.py`).
+Z from site 0, holes elsewhere; on rings "ultimately jammed" = some jam of x has an infinite
+life-time (the paper's definition, decided from the jams, never from V; module docstring of
+`search/registry.py`).
 """
+
+
+SENSITIVITY_HEADER = [
+    "## Checks that can fail",
+    "",
+    "Every exhaustive result reports `nonvacuous`, the number of instances examined where the "
+    "claim's hypothesis holds and its conclusion is not already implied by the way the "
+    "instance was built, and its sensitivity variant: the statement perturbed in a documented "
+    "way (an off-by-one in a bound, a strict inequality made loose, one case dropped, the "
+    "conclusion strengthened), run by the same engine over the same quick-tier domain "
+    "(`search/sensitivity.py`).  `make verify` fails when a claim has no real test or its "
+    "variant is not refuted: the check could not tell the sentence from a wrong one.",
+    "",
+    "Claims whose quick-tier domain was enlarged (issue 18), and why.  No variant needed a "
+    "larger domain to be refuted: each is refuted within the sizes the claim had before; the "
+    "domains grew for real tests (thm-4.1) and for three densities strictly inside "
+    "(gamma_1, gamma_2) (the Section 3-4 ring claims):",
+    "",
+]
 
 
 def entry_lines(entry: dict[str, Any]) -> list[str]:
@@ -44,6 +64,19 @@ def entry_lines(entry: dict[str, Any]) -> list[str]:
     out = [
         f"- **{engine}**: {verdict} ({size}); domain: {entry['domain']}; bound: {entry['bound']}"
     ]
+    if "nonvacuous" in entry:
+        out.append(
+            f"  - nonvacuous: {entry['nonvacuous']} of the {count} instances are real tests "
+            "(hypothesis holds, conclusion not implied by the way the instance was built)"
+        )
+    sens = entry.get("sensitivity")
+    if sens is not None:
+        found = sens["counterexample"]
+        at = "" if found is None else f" at `{found['config']}` (a = {found['a']})"
+        out.append(
+            f"  - sensitivity variant `{sens['variant']}` ({sens['kind']}: {sens['text']}): "
+            f"{sens['verdict']}{at}"
+        )
     extra = entry["bounds"].get("max_steps_to_nonnegative")
     if extra:
         shown = ", ".join(f"{k}: {n}" for k, n in extra.items())
@@ -86,6 +119,8 @@ def claim_section(claim: Claim, entries: list[dict[str, Any]]) -> list[str]:
         f"- engines: {', '.join(claim.engines)}"
         + (f"; symbolic checks: {', '.join(claim.symbolic)}" if claim.symbolic else ""),
     ]
+    if claim.variant is not None and claim.variant.enlarged:
+        out.append(f"- domain enlarged to refute its variant: {claim.variant.enlarged}")
     for entry in entries:
         out += entry_lines(entry)
     out.append("")
@@ -110,6 +145,11 @@ def render_claims(manifest: dict[str, Any]) -> str:
             ", ".join(f"{e['engine']}: {e['verdict']}" for e in by_claim.get(c.id, [])) or "not run"
         )
         lines.append(f"| `{c.id}` | {c.label} | {', '.join(c.engines)} | {verdicts} |")
+    lines.append("")
+    lines += SENSITIVITY_HEADER
+    for c in CLAIMS:
+        if c.variant is not None and c.variant.enlarged:
+            lines.append(f"- `{c.id}`: {c.variant.enlarged}")
     lines.append("")
     for c in CLAIMS:
         lines += claim_section(c, by_claim.get(c.id, []))

@@ -80,6 +80,11 @@ def search_entry(
         "bound": f"<= {sites} sites",
         "bounds": bounds,
         "counterexample": instance_json(result.counterexample, claim),
+        **(
+            {"nonvacuous": result.nonvacuous, "sensitivity": result.sensitivity}
+            if result.engine == "exhaustive"
+            else {}
+        ),
     }
 
 
@@ -126,6 +131,7 @@ def run_search_tier(tier: str, scheduler: str | None = None, log: Any = None) ->
     """Every claim with every search engine it has, at the tier's bounds."""
     from .engines import run
     from .registry import CLAIMS
+    from .sensitivity import annotate
 
     out = []
     for claim in CLAIMS:
@@ -140,6 +146,7 @@ def run_search_tier(tier: str, scheduler: str | None = None, log: Any = None) ->
             else:
                 options["scheduler"] = scheduler
             result = run(claim, engine, **options)
+            result = annotate(claim, result, sites)  # exhaustive: nonvacuous, sensitivity
             if log is not None:
                 print(
                     f"  {claim.id} {engine}: {result.verdict} ({result.instances}, "
@@ -167,7 +174,7 @@ def run_symbolic(timeout: float, ids: list[str] | None = None, log: Any = None) 
     return out
 
 
-COMPARED = ("verdict", "bound", "bounds", "counterexample")
+COMPARED = ("verdict", "bound", "bounds", "counterexample", "nonvacuous", "sensitivity")
 
 
 def mismatches(entries: list[Entry], manifest: dict[str, Any], complete: bool) -> list[str]:
@@ -247,9 +254,16 @@ def run_tier(tier: str, check: bool, json_path: str | None, scheduler: str | Non
         if tier != "quick":
             print("blank-traffic search: the manifest records the quick tier only", file=sys.stderr)
             return 2
+        from .sensitivity import entry_problems
+
+        vacuous = entry_problems(entries)  # issue 18: checks that can fail
+        for line in vacuous:
+            print(f"blank-traffic search: {line}", file=sys.stderr)
         problems = mismatches(entries, load(), complete=True)
         for line in problems:
             print(f"blank-traffic search: manifest mismatch: {line}", file=sys.stderr)
+        if vacuous:
+            return 1
         if problems:
             print(
                 "blank-traffic search: a result changed; if intended, rerun "

@@ -7,12 +7,19 @@ Finite forms (docs/CLAIMS.md repeats them per claim):
   orbit is eventually periodic, so limits in time are read on the eventual cycle.
 - ``line``: the configuration is the window of Z from site 0, every other site a hole; a
   jam's life-time and basin are then finite and computed by the spec.
-- "ultimately jammed" on a ring (Section 3): some state of the eventual cycle of T has a jam
-  (spec.jams on the ring).  In every state after the first, a particle with velocity < 1 lies
-  in a jam, so this is the same as V(x) < 1; a jam in the cycle recurs in every period of
-  space, i.e. there are jams arbitrarily far to the right that never dissolve.  A
+- "ultimately jammed" on a ring (Section 3), the paper's definition: some jam of x itself
+  (t = 0, spec.jams on the ring) has an infinite life-time, J(t) tracked on the ring as
+  spec.jam_history tracks it on the line (docs/ERRATA.md E5); its copies in every period of
+  space are then jams with infinite BA arbitrarily far to the right.  It is decided from the
+  jams' life-times (``ring_lifetime``: the pair (phase of the eventual cycle, leading site)
+  repeats within t0 + P L steps), never from V(x), so Theorem 3.1 (b) is not "V = 1 implies
+  V = 1" (issue 18).  (On every v = 1 ring searched it agrees with "some state of the
+  eventual cycle has a jam" and with V(x) < 1: tests/test_search_sensitivity.py.)  A
   space-periodic ultimately jammed configuration is regular (the footnote after
   (e:def-reg-holes)), so Reg(x) = 0 in every ring finite form.
+- The full ring (rho = 1, no hole) has no jam at all (e:jam-def2) and V = 0: Section 3-4 ring
+  claims include it (it refutes Theorem 3.1 (b) as printed, docs/ERRATA.md E16) or say in
+  their domain (``Domain.excluded``) that they leave it out and why.
 
 Predicates are written with the spec only.  Theorem 2.1's three readings (printed, shifted
 condition, corrected) come from ``basin`` below.
@@ -21,8 +28,10 @@ condition, corrected) come from ``basin`` below.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator
+from dataclasses import dataclass, replace
 from fractions import Fraction
-from math import ceil
+from functools import lru_cache
+from math import ceil, floor
 
 from blank_traffic.spec import (
     HOLE,
@@ -43,14 +52,14 @@ from blank_traffic.spec import (
     signed_admissible,
     signed_step,
     step,
-    time_average_velocity,
     travel,
     w,
     weight,
 )
 
-from .claims import Claim, Domain, Instance
+from .claims import Claim, Domain, Instance, Variant
 from .exhaustive import ADM_PRESERVATION, ORDER_KEPT, theorem_2_1_path
+from .ring_laws import CLAIMS as RING_LAWS
 
 F = Fraction
 HALF, THIRD, ONE = F(1, 2), F(1, 3), F(1)
@@ -62,9 +71,11 @@ RING = ("ring",)
 RING_FORM = "ring: one period of a space-periodic configuration"
 LINE_FORM = "line: the window of Z from site 0, holes elsewhere"
 CYCLE_FORM = (
-    "ring: one period of a space-periodic configuration; V(x) is the spec's exact time "
-    "average velocity; 'ultimately jammed' = some state of the eventual cycle of T has a jam "
-    "(then the jam recurs in every period, arbitrarily far right, and Reg(x) = 0)"
+    "ring: one period of a space-periodic configuration; V(x) is the exact time average "
+    "velocity over the eventual cycle (tested against spec.time_average_velocity); "
+    "'ultimately jammed' = some jam of x (t = 0) has an infinite life-time, J(t) tracked on "
+    "the ring as spec.jam_history tracks it on the line (its copies are jams with infinite BA "
+    "arbitrarily far right; Reg(x) = 0)"
 )
 
 
@@ -259,11 +270,12 @@ def ba_first_hole(inst: Instance) -> bool:
     return k is None or k == m or at(inst.config, k) < 0
 
 
-def ba_moves(cond: str, what: str) -> Callable[[Instance], bool]:
+def ba_moves(cond: str, what: str, by: int = 1) -> Callable[[Instance], bool]:
     """Proof of Theorem 2.1, one step of the jam's life (J(1) not empty): ``what`` "shift":
     "the left boundary of the BA is shifted by 1 position to the right" (k(1) = k + 1, both
     finite); "weight": "the weight of the BA decreases by 1" (W(BA(J(1))) = W(BA(J)) - 1,
-    left tails weighed as in the footnote)."""
+    left tails weighed as in the footnote).  ``by``: the 1 of both sentences (a variant
+    changes it)."""
 
     def holds(inst: Instance) -> bool:
         hist = history(inst, 1)
@@ -272,19 +284,21 @@ def ba_moves(cond: str, what: str) -> Callable[[Instance], bool]:
         (x0, (n0, m0)), (x1, (n1, m1)) = hist[0], hist[1]
         if what == "weight":
             return (
-                basin_weight(x1, n1, m1, inst.a, cond) == basin_weight(x0, n0, m0, inst.a, cond) - 1
+                basin_weight(x1, n1, m1, inst.a, cond)
+                == basin_weight(x0, n0, m0, inst.a, cond) - by
             )
         k0, k1 = basin(x0, n0, m0, inst.a, cond), basin(x1, n1, m1, inst.a, cond)
-        return k0 is None or k1 is None or k1 == k0 + 1
+        return k0 is None or k1 is None or k1 == k0 + by
 
     holds.__name__ = f"ba_{what}_{cond}"
     return holds
 
 
-def life_cond_automatic(inst: Instance) -> bool:
+def life_cond_automatic(inst: Instance, cases: tuple[int, ...] = (1, 2)) -> bool:
     """Proof of Theorem 2.1: "once we have found the solution ... for all subsequent time steps
     the inequalities (eq:life-cond) will be satisfied automatically": with k the printed
-    basin (finite), x(t)_{k + t - i} < 1 - i a, i = 1, 2, at every t of the jam's life."""
+    basin (finite), x(t)_{k + t - i} < 1 - i a, i = 1, 2 (``cases``), at every t of the
+    jam's life."""
     n, m = jam_of(inst)
     k = basin(inst.config, n, m, inst.a, "printed")
     if k is None:
@@ -292,7 +306,7 @@ def life_cond_automatic(inst: Instance) -> bool:
     return all(
         at(state, k + t - i) < 1 - i * inst.a
         for t, (state, _) in enumerate(history(inst))
-        for i in (1, 2)
+        for i in cases
     )
 
 
@@ -306,11 +320,12 @@ def departures(inst: Instance) -> list[int]:
     return out
 
 
-def leader_once_per_w(inst: Instance) -> bool:
+def leader_once_per_w(inst: Instance, extra: int = 0) -> bool:
     """Proof of Lemma 3.2: "the leading particle in the jam J is becoming free exactly once per
-    w time steps": while J lives, successive departures of its leader are exactly w apart."""
+    w time steps": while J lives, successive departures of its leader are exactly w apart
+    (w + ``extra``: a variant)."""
     times = departures(inst)
-    return all(b - a == w(0, inst.a) for a, b in zip(times, times[1:], strict=False))
+    return all(b - a == w(0, inst.a) + extra for a, b in zip(times, times[1:], strict=False))
 
 
 def hole_sites(state: Config, right: int) -> list[int]:
@@ -319,7 +334,7 @@ def hole_sites(state: Config, right: int) -> list[int]:
     return [i for i in range(right) if at(state, i) < 0]
 
 
-def hole_per_w(inst: Instance) -> bool:
+def hole_per_w(inst: Instance, extra: int = 0) -> bool:
     """Lemma 3.2 (l:hole-per), finite form on the line, v = 1: a hole right of J(0) = x[n, m],
     from the moment it meets the particle that led J(0), moves one site left exactly once per
     w steps for as long as particles of BA(J) (spec.basin_by_dynamics) are still to pass it:
@@ -351,7 +366,8 @@ def hole_per_w(inst: Instance) -> bool:
         if meet is None:
             continue
         moves = [t for t in range(meet, horizon) if track[t + 1] < track[t]]
-        expected = [t for t in (meet + j * w(0, a) for j in range(count)) if t < horizon]
+        period = w(0, a) + extra  # extra: a variant's off-by-one
+        expected = [t for t in (meet + j * period for j in range(count)) if t < horizon]
         if moves[: len(expected)] != expected:
             return False
     return True
@@ -380,21 +396,116 @@ def only_free(inst: Instance) -> bool:
 # --- Section 3 on rings -----------------------------------------------------------------------
 
 
-def cycle(inst: Instance) -> list[Config]:
-    """The states of the eventual cycle of T on the ring (the orbit is eventually periodic)."""
+@dataclass(frozen=True)
+class RingFacts:
+    """What the Section 3 claims ask of one ring, computed once (``ring_facts``): the orbit
+    x(0), ..., x(t0 + P - 1) with x(t0 + P) = x(t0), the exact time average velocity, the
+    life-time of every jam of x (None: infinite) and whether the eventual cycle has a jam."""
+
+    states: tuple[Config, ...]
+    start: int
+    velocity: Fraction | None
+    lifetimes: tuple[tuple[tuple[int, int], int | None], ...]
+    jam_in_cycle: bool
+
+    @property
+    def cycle(self) -> tuple[Config, ...]:
+        return self.states[self.start :]
+
+    def index(self, t: int) -> int:
+        """The index in ``states`` of x(t), every t >= 0 (periodic from t0 on)."""
+        if t < len(self.states):
+            return t
+        return self.start + (t - self.start) % (len(self.states) - self.start)
+
+    def at(self, t: int) -> Config:
+        """x(t) for every t >= 0."""
+        return self.states[self.index(t)]
+
+
+def is_jam_site(z: Fraction) -> bool:
+    """(e:jam-def1): 0 <= x_i < 1."""
+    return 0 <= z < 1
+
+
+def ring_lifetime(states: RingFacts, n: int, m: int) -> int | None:
+    """The life-time of the jam x[n, m] of the ring (the number of steps after which J(t) is
+    empty, as spec.lifetime on the line), or None when it never ends.  J(t) is tracked as
+    spec.jam_history tracks it on the line (docs/ERRATA.md E5): J(t + 1) is led at m(t)
+    while that site holds a jam site, else at m(t) - 1 if that site does, else it is empty;
+    sites modulo L.  From t0 on, (phase, m(t)) takes at most P L values, so a jam alive after
+    t0 + P L steps lives forever."""
+    size = len(states.states[0])
+    period = len(states.states) - states.start
+    sites = [tuple(is_jam_site(z) for z in s) for s in states.states]
+    lead = m % size
+    for t in range(states.start + period * size + 1):
+        after = sites[states.index(t + 1)]
+        if not after[lead]:
+            lead = (lead - 1) % size
+            if not after[lead]:
+                return t + 1
+    return None
+
+
+@lru_cache(maxsize=1 << 16)
+def ring_facts(config: Config, a: Fraction, v: Fraction) -> RingFacts:
+    """The orbit of the ring until a state repeats (spec.step), V over its cycle, the jams'
+    life-times (``ring_lifetime``); cached, since every Section 3 claim asks the same rings."""
+    from blank_traffic.spec.model import step_unchecked
+
     seen: dict[Config, int] = {}
     states: list[Config] = []
-    x = inst.config
+    x = config
     while x not in seen:
         seen[x] = len(states)
         states.append(x)
-        x = step(x, inst.a, inst.v, "ring")
-    return states[seen[x] :]
+        # the first step checks x (spec.step); T keeps X (adm-preservation), so the rest
+        # skip the check
+        x = step(x, a, v, "ring") if len(states) == 1 else step_unchecked(x, a, v, "ring")
+    start = seen[x]
+    count = n_particles(config, 0, len(config) - 1)
+    cyc = states[start:]
+    moved = sum(floor(z) for s in cyc for z in s if z >= 0)
+    velocity = F(moved, len(cyc) * count) if count else None
+    partial = RingFacts(tuple(states), start, velocity, (), any(jams(s, "ring") for s in cyc))
+    lifetimes = tuple((j, ring_lifetime(partial, *j)) for j in jams(config, "ring"))
+    return replace(partial, lifetimes=lifetimes)
+
+
+def facts(inst: Instance) -> RingFacts:
+    return ring_facts(inst.config, inst.a, inst.v)
+
+
+def cycle(inst: Instance) -> list[Config]:
+    """The states of the eventual cycle of T on the ring (the orbit is eventually periodic)."""
+    return list(facts(inst).cycle)
+
+
+def ring_velocity(inst: Instance) -> Fraction:
+    """V(x) over the eventual cycle: every particle moves by the integer part of its
+    velocity ((e:maps), spec.travel), so V = sum over one period of those parts / (P N);
+    tests/test_search_sensitivity.py holds it equal to spec.time_average_velocity."""
+    velocity = facts(inst).velocity
+    if velocity is None:
+        raise ModelError("the ring has no particles; the time average velocity needs one")
+    return velocity
 
 
 def ultimately_jammed(inst: Instance) -> bool:
-    """The ring finite form of "ultimately jammed" (module docstring)."""
-    return any(jams(s, "ring") for s in cycle(inst))
+    """The paper's "ultimately jammed" on a ring (module docstring): some jam of x has an
+    infinite life-time."""
+    return any(life is None for _, life in facts(inst).lifetimes)
+
+
+def has_jam(inst: Instance) -> bool:
+    """Some particle of x is in a jam at t = 0 (with v = 1: some velocity below 1)."""
+    return bool(jams(inst.config, inst.boundary))
+
+
+def has_particles(inst: Instance) -> bool:
+    """At least one particle (the ring of holes has no V); the full ring is kept."""
+    return n_particles(inst.config, 0, len(inst.config) - 1) > 0
 
 
 def has_holes_and_particles(inst: Instance) -> bool:
@@ -407,9 +518,7 @@ def lower_branch(inst: Instance) -> Fraction:
 
 def fd_holds(inst: Instance) -> bool:
     """(e:00): V(x) is a value of FD(rho(x))."""
-    return time_average_velocity(inst.config, inst.a, inst.v) in fundamental_diagram(
-        density(inst.config), inst.a, inst.v
-    )
+    return ring_velocity(inst) in fundamental_diagram(density(inst.config), inst.a, inst.v)
 
 
 def ub_free(inst: Instance) -> bool:
@@ -422,7 +531,7 @@ def thm_3_1(part: str) -> Callable[[Instance], bool]:
 
     def holds(inst: Instance) -> bool:
         rho, g1, g2 = density(inst.config), gamma1(inst.a, inst.v), gamma2(inst.v)
-        vel = time_average_velocity(inst.config, inst.a, inst.v)
+        vel = ring_velocity(inst)
         if part == "a":
             return rho >= g1 or vel == inst.v
         if part == "b":
@@ -437,9 +546,7 @@ def thm_3_1(part: str) -> Callable[[Instance], bool]:
 
 def vel_jammed(inst: Instance) -> bool:
     """Lemma 3.3 (l:vel-jammmed) with Reg = 0: ultimately jammed -> V = (1/rho - 1)/w."""
-    return not ultimately_jammed(inst) or time_average_velocity(
-        inst.config, inst.a, inst.v
-    ) == lower_branch(inst)
+    return not ultimately_jammed(inst) or ring_velocity(inst) == lower_branch(inst)
 
 
 def nec_in_many_jams(inst: Instance) -> bool:
@@ -461,43 +568,96 @@ def thm_4_1_count(inst: Instance) -> bool:
     return m - k + 1 == w(0, inst.a) * count + count
 
 
-def instability_prefix(inst: Instance) -> int | None:
-    """Proof of Theorem 4.1: n_1, the first particle site k with S_k = rho(x[0, k]) a local
-    maximum (over particle sites) exceeding gamma_1 (the window's site 0 is the paper's 1)."""
-    x = inst.config
-    sites = [i for i, xi in enumerate(x) if xi >= 0]
-    values = [density(x, 0, k) for k in sites]
-    for r, k in enumerate(sites):
-        nxt = values[r + 1] if r + 1 < len(values) else F(-1)
-        if values[r] > gamma1(inst.a, inst.v) and values[r] > nxt:
-            return k
-    return None
+#: Theorem 4.1's free windows: sites fewer than max_sites for the finer grids.
+FEWER_4_1 = ((F(1, 3), 2), (F(1, 4), 2))
 
 
-def free_with_peak(inst: Instance) -> bool:
-    """Theorem 4.1's hypotheses in a window: every particle free (velocity 1, so V = 1) and a
-    local maximum of S_k above gamma_1."""
-    x = inst.config
-    return all(xi == 1 for xi in x if xi >= 0) and instability_prefix(inst) is not None
+def free_windows(a: Fraction, v: Fraction, max_sites: int) -> tuple[Instance, ...]:
+    """Theorem 4.1's x on the line: every window of 1..L sites (L = max_sites, two fewer
+    for a = 1/3, 1/4) whose sites are the paper's sites 1..L, each a hole or a particle of
+    velocity 1 (so V(x) = 1: the upper branch), no two particles adjacent (admissible at
+    v = 1), the last site a particle (trailing holes change neither S nor the dynamics).
+    Leading holes are kept: the origin of S_{k,0} is the paper's site 0."""
+    sites = max_sites - dict(FEWER_4_1).get(a, 0)
+    out: list[Instance] = []
+
+    def grow(prefix: tuple[Fraction, ...], size: int) -> None:
+        if len(prefix) == size:
+            if prefix[-1] >= 0:
+                out.append(Instance(prefix, a, v, "line"))
+            return
+        grow((*prefix, HOLE), size)
+        if not prefix or prefix[-1] < 0:
+            grow((*prefix, F(1)), size)
+
+    for size in range(1, sites + 1):
+        grow((), size)
+    return tuple(out)
+
+
+@dataclass(frozen=True)
+class Instability:
+    """The construction of the proof of Theorem 4.1 on one window: the stopped sites
+    (window indices of the n~_i), y, and per n~_i the particles of its segment
+    [n~_{i-1} + 1, n~_i] and the basin of y's jam led there (None: no jam is led there)."""
+
+    picks: tuple[int, ...]
+    y: Config
+    segments: tuple[frozenset[int], ...]
+    basins: tuple[frozenset[int] | None, ...]
+
+
+@lru_cache(maxsize=1 << 15)
+def instability_construction(x: Config, a: Fraction, v: Fraction) -> Instability:
+    """Theorem 4.1 (t:instability), its proof on a window of the paper's sites 1..L: the n_i
+    (the first local maximum of S_{k,l} = rho(x[l + 1, k]) above gamma_1, then l = n_i, ...),
+    the subsequence n~_i with gaps >= 2^i, y = x with velocity 0 at the n~_i
+    (spec.constructions.instability_sites, site 0 playing the sites j <= 0); the basin of
+    each jam of y led at n~_i by spec.basin_by_dynamics.  y_j = 0 for j <= 0 is left out:
+    those particles lie behind every segment and a particle's motion never depends on the
+    particles behind it (Section 3, the definition of ultimately jammed)."""
+    from blank_traffic.spec import basin_by_dynamics
+    from blank_traffic.spec.constructions import instability_sites
+
+    picks = tuple(n - 1 for n in instability_sites((HOLE, *x), a, v))
+    y = tuple(F(0) if i in picks else xi for i, xi in enumerate(x))
+    led = {m: n for n, m in jams(y, "line")}
+    segments, basins = [], []
+    previous = 0
+    for p in picks:
+        segments.append(frozenset(i for i in range(previous, p + 1) if y[i] >= 0))
+        basins.append(frozenset(basin_by_dynamics(y, led[p], p, a, v)) if p in led else None)
+        previous = p + 1
+    return Instability(picks, y, tuple(segments), tuple(basins))
 
 
 def instability(inst: Instance) -> bool:
-    """Theorem 4.1 (t:instability), its construction on a window: with y = x but y_{n_1} = 0,
-    n_1 leads a jam of y whose basin (spec.basin_by_dynamics) holds every particle of
-    x[0, n_1] ("the BA of this jam covers the entire segment [n_{i-1} + 1, n_i]")."""
-    from blank_traffic.spec import basin_by_dynamics
+    """Theorem 4.1 (t:instability), its construction: "the site n~_i is the leading point of
+    some jam in y ... the BA of this jam covers the entire segment [n~_{i-1} + 1, n~_i]",
+    for every n~_i of the window."""
+    built = instability_construction(inst.config, inst.a, inst.v)
+    return all(
+        basin is not None and segment <= basin
+        for segment, basin in zip(built.segments, built.basins, strict=True)
+    )
 
-    x = inst.config
-    k = instability_prefix(inst)
-    if k is None:
-        return True
-    y = tuple(F(0) if i == k else xi for i, xi in enumerate(x))
-    led = [j for j in jams(y, "line") if j[1] == k]
-    if not led:
-        return False
-    return set(basin_by_dynamics(y, led[0][0], k, inst.a, inst.v)) == {
-        i for i in range(k + 1) if y[i] >= 0
-    }
+
+def instability_nontrivial(inst: Instance) -> bool:
+    """Some segment [n~_{i-1} + 1, n~_i] holds a particle besides n~_i: its BA must reach
+    past the particle the construction stopped (else the claim holds by construction)."""
+    built = instability_construction(inst.config, inst.a, inst.v)
+    return any(len(segment) > 1 for segment in built.segments)
+
+
+def instability_one_site_more(inst: Instance) -> bool:
+    """Variant of Theorem 4.1's claim, the segment's left end off by one: the BA covers
+    [n~_{i-1}, n~_i], the particle stopped at n~_{i-1} included."""
+    built = instability_construction(inst.config, inst.a, inst.v)
+    out = True
+    for i, (segment, basin) in enumerate(zip(built.segments, built.basins, strict=True)):
+        wider = segment | ({built.picks[i - 1]} if i else set())
+        out = out and basin is not None and wider <= basin
+    return out
 
 
 def block(holes: int, particles: int, periods: int) -> Config:
@@ -656,9 +816,9 @@ def signed_adm(reading: str) -> Callable[[Instance], bool]:
     return holds
 
 
-def signed_mass(inst: Instance) -> bool:
+def signed_mass(inst: Instance, bound: int = 2) -> bool:
     """(eq:mass-cons) with velocities of both signs: every segment [lo, hi] of the sites
-    involved changes its number of particles by at most 2 in one step."""
+    involved changes its number of particles by at most 2 (``bound``) in one step."""
     before = inst.particles or ()
     after = signed_step(before, inst.a, inst.v, "figure")
     sites = [i for i, _ in before] + [i for i, _ in after]
@@ -668,7 +828,7 @@ def signed_mass(inst: Instance) -> bool:
         return sum(1 for i, _ in c if lo <= i <= hi)
 
     return all(
-        abs(count(before, lo, hi) - count(after, lo, hi)) <= 2
+        abs(count(before, lo, hi) - count(after, lo, hi)) <= bound
         for lo in range(lo_all, hi_all + 1)
         for hi in range(lo, hi_all + 1)
     )
@@ -714,11 +874,22 @@ def line_domain(
     )
 
 
+#: The Section 3-4 ring claims' quick tier: rings of up to 8 sites (7 for a = 1/3, whose
+#: grid is finer), so that every a < 1 searched meets at least three densities strictly
+#: inside (gamma_1, gamma_2): 3/8, 2/5, 3/7 at a = 1/2; 2/7, 1/3, 2/5, 3/7 at a = 1/3
+#: (issue 18; at a = 1 the interval is empty).  They were 5 sites (1 and 2 densities).
+RING_SITES = 8
+RING_FEWER = ((THIRD, 1),)
+#: ``Domain.excluded`` of the ring claims that need a particle.
+NO_EMPTY_RING = "the ring of holes (no particle: V(x) is undefined); the full ring is kept"
+
+
 def ring_domain(
     a_values: tuple[Fraction, ...] = A_STANDARD,
-    max_sites: int = 5,
+    max_sites: int = RING_SITES,
     a_ok: Callable[[Fraction], bool] = le_one,
     instance_ok: Callable[[Instance], bool] | None = None,
+    excluded: str = "",
 ) -> Domain:
     return Domain(
         boundaries=RING,
@@ -728,7 +899,17 @@ def ring_domain(
         a_ok=a_ok,
         v_ok=is_one,
         instance_ok=every if instance_ok is None else instance_ok,
+        fewer_sites=RING_FEWER,
+        excluded=excluded,
     )
+
+
+#: ``Domain.excluded`` of the claims that leave out the full ring (docs/ERRATA.md E16).
+NO_FULL_RING = (
+    "the ring of holes (no particle) and the full ring (rho = 1, no hole: it has no jam at "
+    "all, (e:jam-def2), and V = 0, docs/ERRATA.md E16; the printed statement is checked with "
+    "it by thm-3.1b)"
+)
 
 
 THM_2_1 = (
@@ -961,7 +1142,7 @@ CLAIMS: tuple[Claim, ...] = (
         "only free flowing particles or free flowing holes may show up",
         f"{CYCLE_FORM}; in every state of the eventual cycle all particles have velocity 1 or "
         "every hole has a particle of velocity 1 behind it",
-        Domain(RING, (ONE, F(2), F(3, 2)), V1, 6, instance_ok=has_holes_and_particles),
+        Domain(RING, (ONE, F(2), F(3, 2)), V1, 6),
         only_free,
         ("exhaustive", "random"),
     ),
@@ -971,7 +1152,7 @@ CLAIMS: tuple[Claim, ...] = (
         "the limit 'time average velocity' V(x) for an admissible regular configuration x "
         "having a density rho is described by the following multivalued function (e:00)",
         f"{CYCLE_FORM}; V(x) is one of the values of FD(rho(x)) (spec.fundamental_diagram)",
-        ring_domain(instance_ok=has_holes_and_particles),
+        ring_domain(instance_ok=has_particles, excluded=NO_EMPTY_RING),
         fd_holds,
         ("exhaustive", "random", "symbolic"),
         ("fd-branches",),
@@ -992,7 +1173,9 @@ CLAIMS: tuple[Claim, ...] = (
         "Let v = 1, a < 1, x in X and let x be an ultimately jammed configuration. Then "
         "|V_pm(x) - (1/rho_mp(x) - 1) w^{-1}| <= (1/rho_mp(x) - 1) Reg(x).",
         f"{CYCLE_FORM}; ultimately jammed implies V = (1/rho - 1)/w",
-        ring_domain((HALF, THIRD), a_ok=below_one, instance_ok=has_holes_and_particles),
+        ring_domain(
+            (HALF, THIRD), a_ok=below_one, instance_ok=has_particles, excluded=NO_EMPTY_RING
+        ),
         vel_jammed,
         ("exhaustive", "random"),
     ),
@@ -1003,7 +1186,7 @@ CLAIMS: tuple[Claim, ...] = (
         "always satisfied if (ineq:vel-low) rho_-(x) > gamma_2 := (1 + v)^{-1}.",
         f"{CYCLE_FORM}; rho > gamma_2 implies ultimately jammed (rings with at least one hole: "
         "the full ring has no jam at all, docs/ERRATA.md E16)",
-        ring_domain(instance_ok=has_holes_and_particles),
+        ring_domain(instance_ok=has_holes_and_particles, excluded=NO_FULL_RING),
         nec_in_many_jams,
         ("exhaustive", "random"),
     ),
@@ -1013,7 +1196,7 @@ CLAIMS: tuple[Claim, ...] = (
             f"Theorem 3.1 (t:FD) ({part})",
             text,
             f"{CYCLE_FORM}; {form}",
-            ring_domain(instance_ok=has_holes_and_particles),
+            ring_domain(instance_ok=has_particles, excluded=NO_EMPTY_RING),
             thm_3_1(part),
             ("exhaustive", "random"),
         )
@@ -1027,7 +1210,8 @@ CLAIMS: tuple[Claim, ...] = (
                 "b",
                 "(b) rho_-(x) > gamma_1 and x is not ultimately jammed (hence rho_-(x) < "
                 "gamma_2) then V(x) = v",
-                "rho > gamma_1, not ultimately jammed -> V = 1",
+                "rho > gamma_1, not ultimately jammed -> V = 1 (as printed: the full ring, "
+                "rho = 1, has no jam and V = 0, docs/ERRATA.md E16)",
             ),
             (
                 "c",
@@ -1041,6 +1225,18 @@ CLAIMS: tuple[Claim, ...] = (
                 "rho > gamma_2 -> V = (1/rho - 1)/w",
             ),
         )
+    ),
+    Claim(
+        "thm-3.1b:holes",
+        "Theorem 3.1 (t:FD) (b), rings with a hole (docs/ERRATA.md E16)",
+        "(b) rho_-(x) > gamma_1 and x is not ultimately jammed (hence rho_-(x) < gamma_2) then "
+        "V(x) = v [for configurations with holes arbitrarily far right]",
+        f"{CYCLE_FORM}; rho > gamma_1, not ultimately jammed -> V = 1, on rings with at least "
+        "one hole; 'not ultimately jammed' is decided from the life-times of the jams of x, "
+        "V from the cycle, so the check is not 'V = 1 implies V = 1'",
+        ring_domain(instance_ok=has_holes_and_particles, excluded=NO_FULL_RING),
+        thm_3_1("b"),
+        ("exhaustive", "random"),
     ),
     Claim(
         "lemma-3.8",
@@ -1081,11 +1277,22 @@ CLAIMS: tuple[Claim, ...] = (
         "Since tilde n_i is the point of a local maximum, the site tilde n_i is the leading "
         "point of some jam in y. Our claim is that the BA of this jam covers the entire segment "
         "[tilde n_{i-1} + 1, tilde n_i].",
-        f"{LINE_FORM}; x with every particle at velocity 1 (so V = 1); n_1 the first local "
-        "maximum over particle sites of rho(x[0, k]) above gamma_1; y = x with y_{n_1} = 0; "
-        "the basin of y's jam led at n_1 (spec.basin_by_dynamics) holds every particle of "
-        "x[0, n_1]",
-        line_domain(A_BELOW_1, a_ok=below_one, jam=False, max_sites=7, instance_ok=free_with_peak),
+        f"{LINE_FORM}; every free window of the paper's sites 1..L (holes and particles of "
+        "velocity 1, so V = 1; leading holes kept, the last site a particle; L = max_sites, "
+        "two fewer for a = 1/3, 1/4); the n_i and n~_i of the proof with the local maxima of "
+        "S_{k,l} above gamma_1 (spec.constructions.instability_sites); y = x with velocity 0 "
+        "at every n~_i; for every i, n~_i leads a jam of y whose basin "
+        "(spec.basin_by_dynamics) holds every particle of [n~_{i-1} + 1, n~_i]",
+        Domain(
+            LINE,
+            A_BELOW_1,
+            V1,
+            16,
+            below_one,
+            is_one,
+            construction=free_windows,
+            fewer_sites=FEWER_4_1,
+        ),
         instability,
         ("exhaustive", "random"),
     ),
@@ -1177,6 +1384,578 @@ CLAIMS += (
         ("mass-conservation:signed",),
     ),
 )
+
+
+# --- what counts as a real test, and the sensitivity variants (issue 18, section 3) ---------
+#
+# ``Claim.nonvacuous``: the instance's hypothesis holds and the conclusion is not already
+# implied by the way it was built.  ``Claim.variant``: the statement perturbed in a documented
+# way, which the same quick-tier domain must refute (search.sensitivity).
+
+
+def next_gaps(config: Config, boundary: str) -> list[int | None]:
+    """For each particle, the distance to the next particle (ring: cyclic, a lone particle
+    sees itself L sites ahead; line: None for the last)."""
+    sites = [i for i, z in enumerate(config) if z >= 0]
+    out: list[int | None] = []
+    for r, i in enumerate(sites):
+        if r + 1 < len(sites):
+            out.append(sites[r + 1] - i)
+        else:
+            out.append(sites[0] + len(config) - i if boundary == "ring" else None)
+    return out
+
+
+def crowded(inst: Instance) -> bool:
+    """Some particle has the next one within [v] + 1 sites: the gap rule of (e:adm-pos)
+    decides how far it may go (a free particle is admissible after T by construction)."""
+    reach = floor(inst.v) + 1
+    return any(g is not None and g <= reach for g in next_gaps(inst.config, inst.boundary))
+
+
+def admissible_with_margin(x: Config, boundary: str) -> bool:
+    """(e:adm-pos) with one more site: i + [x_i] + 1 < i_+ for every particle."""
+    velocities = [z for z in x if z >= 0]
+    return all(
+        g is None or floor(z) + 1 < g
+        for z, g in zip(velocities, next_gaps(x, boundary), strict=True)
+    )
+
+
+def some_particle_moves(inst: Instance) -> bool:
+    """Some particle moves in the step (else no segment can change its count)."""
+    return any(travel(inst.config, inst.a, inst.v, 1, inst.boundary))
+
+
+def two_particles(inst: Instance) -> bool:
+    return n_particles(inst.config, 0, len(inst.config) - 1) >= 2
+
+
+def particle_behind(inst: Instance) -> bool:
+    """A particle lies left of the jam: whether it joins is the basin question."""
+    n, _ = jam_of(inst)
+    return n_particles(inst.config, 0, n - 1) > 0 if n > 0 else False
+
+
+def lives_a_step(inst: Instance) -> bool:
+    """J(1) is not empty: a step of the jam's life is examined."""
+    return len(history(inst, 1)) >= 2
+
+
+def basin_inside(inst: Instance) -> bool:
+    """The printed basin's first site k is finite and k < m."""
+    n, m = jam_of(inst)
+    k = basin(inst.config, n, m, inst.a, "printed")
+    return k is not None and k < m
+
+
+def two_departures(inst: Instance) -> bool:
+    return len(departures(inst)) >= 2
+
+
+def holes_to_pass(inst: Instance) -> bool:
+    """BA(J) holds two particles or more and a hole lies right of J: some hole must move
+    twice after meeting the leader."""
+    from blank_traffic.spec import basin_by_dynamics
+
+    n, m = jam_of(inst)
+    count = len(basin_by_dynamics(inst.config, n, m, inst.a, inst.v))
+    return count >= 2 and any(z < 0 for z in inst.config[m + 1 :])
+
+
+def not_free(inst: Instance) -> bool:
+    """Some particle moves slower than v at t = 0: V = v is not given by construction."""
+    return any(0 <= z < inst.v for z in inst.config)
+
+
+def rho_below_gamma1(inst: Instance) -> bool:
+    return density(inst.config) < gamma1(inst.a, inst.v)
+
+
+def rho_above_gamma1(inst: Instance) -> bool:
+    return density(inst.config) > gamma1(inst.a, inst.v)
+
+
+def rho_above_gamma2(inst: Instance) -> bool:
+    return density(inst.config) > gamma2(inst.v)
+
+
+def leader_at_rest_with_basin(inst: Instance) -> bool:
+    n, m = jam_of(inst)
+    return inst.config[m] == 0 and basin(inst.config, n, m, inst.a, "printed") is not None
+
+
+def not_a_centre(inst: Instance) -> bool:
+    """y differs from the block configuration (which is jammed by construction)."""
+    size = len(inst.config)
+    return all(
+        block(h, p, 2) != inst.config
+        for h, p, _ in stability_centres(inst.a, inst.v, size)
+        if 2 * (h + p) == size
+    )
+
+
+def negative_velocity(inst: Instance) -> bool:
+    return any(z < 0 for _, z in inst.particles or ())
+
+
+def both(*predicates: Callable[[Instance], bool]) -> Callable[[Instance], bool]:
+    def holds(inst: Instance) -> bool:
+        return all(p(inst) for p in predicates)
+
+    return holds
+
+
+def everything(_: Instance) -> bool:
+    return True
+
+
+# the variants' predicates
+
+
+def theorem_2_1_plus_one(cond: str) -> Callable[[Instance], bool]:
+    def holds(inst: Instance) -> bool:
+        n, m = jam_of(inst)
+        return (
+            lifetime(inst.config, n, m, inst.a) == basin_weight(inst.config, n, m, inst.a, cond) + 1
+        )
+
+    return holds
+
+
+def num_part_floor(inst: Instance) -> bool:
+    _, m = jam_of(inst)
+    ww = w(0, inst.a)
+    return all(
+        n_particles(inst.config, k, m) == weight(inst.config, k, m, inst.a) // ww
+        for k in range(-1, m + 1)
+    )
+
+
+def jam_never_changes(inst: Instance) -> bool:
+    hist = history(inst)
+    return all(
+        members(s0, j0) == members(s1, j1)
+        for (s0, j0), (s1, j1) in zip(hist, hist[1:], strict=False)
+    )
+
+
+def ba_first_two_holes(inst: Instance) -> bool:
+    n, m = jam_of(inst)
+    k = basin(inst.config, n, m, inst.a, "printed")
+    return k is None or k == m or (at(inst.config, k) < 0 and at(inst.config, k + 1) < 0)
+
+
+def strict_decrease(inst: Instance) -> bool:
+    lengths = [j[1] - j[0] + 1 for _, j in history(inst)]
+    return all(b < a for a, b in zip(lengths, lengths[1:], strict=False))
+
+
+def only_free_particles(inst: Instance) -> bool:
+    return all(all(z >= 1 for z in s if z >= 0) for s in cycle(inst))
+
+
+def fd_lower_only(inst: Instance) -> bool:
+    rho = density(inst.config)
+    return ring_velocity(inst) == min(inst.v, (1 / rho - 1) / w(0, inst.a))
+
+
+def lower_branch_w_plus_one(inst: Instance) -> Fraction:
+    return (1 / density(inst.config) - 1) / (w(0, inst.a) + 1)
+
+
+def thm_3_1_variant(part: str) -> Callable[[Instance], bool]:
+    def holds(inst: Instance) -> bool:
+        rho, g1, g2 = density(inst.config), gamma1(inst.a, inst.v), gamma2(inst.v)
+        if part == "a":  # gamma_1 replaced by gamma_2
+            return rho >= g2 or ring_velocity(inst) == inst.v
+        if part == "b":  # conclusion strengthened: no particle below v at t = 0
+            return not (rho > g1 and not ultimately_jammed(inst)) or not not_free(inst)
+        if part == "c":  # w replaced by w + 1
+            return not (rho > g1 and ultimately_jammed(inst)) or ring_velocity(
+                inst
+            ) == lower_branch_w_plus_one(inst)
+        return rho < g2 or ring_velocity(inst) == lower_branch(inst)  # > made >=
+
+    return holds
+
+
+def lemma_3_8_negated(inst: Instance) -> bool:
+    from blank_traffic.spec import basin_by_dynamics
+
+    n, m = jam_of(inst)
+    left = {i for i in range(n) if inst.config[i] >= 0}
+    return not left & set(basin_by_dynamics(inst.config, n, m, inst.a, inst.v))
+
+
+def thm_4_1_count_plus_one(inst: Instance) -> bool:
+    n, m = jam_of(inst)
+    k = basin(inst.config, n, m, inst.a, "printed")
+    if k is None or inst.config[m] != 0:
+        return True
+    count = n_particles(inst.config, k, m)
+    return m - k + 1 == w(0, inst.a) * count + count + 1
+
+
+def stability_same_velocity(inst: Instance) -> bool:
+    return ultimately_jammed(inst) and ring_velocity(inst) == lower_branch(inst)
+
+
+def growth_every_step(inst: Instance) -> bool:
+    hist = history(inst)
+    behind = n_particles(inst.config, 0, len(inst.config) - 1) - 1
+    steps = list(zip(hist, hist[1:], strict=False))[:behind]
+    return all(bool(members(s0, j0) - members(s1, j1)) for (s0, j0), (s1, j1) in steps)
+
+
+def signed_one_step_sooner(reading: str) -> Callable[[Instance], bool]:
+    def holds(inst: Instance) -> bool:
+        return signed_nonnegative_after(inst, reading) <= ceil(inst.v / inst.a) - 1
+
+    return holds
+
+
+def signed_adm_and_nonnegative(reading: str) -> Callable[[Instance], bool]:
+    def holds(inst: Instance) -> bool:
+        after = signed_step(inst.particles or (), inst.a, inst.v, reading)
+        return signed_admissible(after, inst.v) and all(z >= 0 for _, z in after)
+
+    return holds
+
+
+OFF_BY_ONE = "off-by-one in a bound"
+LOOSE = "strict inequality made loose"
+STRICT = "loose inequality made strict"
+DROPPED = "one case dropped"
+ADDED = "one case added"
+STRONGER = "conclusion strengthened"
+MOVED = "threshold moved to the next critical density"
+
+
+def ring_enlarged(full: str) -> str:
+    """How a Section 3-4 ring claim's quick tier grew (issue 18); ``full``: what became of
+    the full ring."""
+    return (
+        "rings of up to 8 sites (7 at a = 1/3), were 5, for three densities strictly inside "
+        f"(gamma_1, gamma_2) at every a < 1; {full}.  The variant needed neither: it is "
+        "refuted within 5 sites"
+    )
+
+
+RING_ENLARGED = ring_enlarged("the full ring added (E16)")
+RING_ENLARGED_HOLES = ring_enlarged("the full ring excluded, the reason in the domain (E16)")
+
+#: claim id -> (nonvacuous, variant)
+SENSITIVITY: dict[str, tuple[Callable[[Instance], bool], Variant]] = {
+    "adm-preservation": (
+        crowded,
+        Variant(
+            "margin+1",
+            OFF_BY_ONE,
+            "T x satisfies i + [x_i] + 1 < i_+ (one more site)",
+            lambda i: admissible_with_margin(step(i.config, i.a, i.v, i.boundary), i.boundary),
+        ),
+    ),
+    "order-and-collision": (
+        crowded,
+        Variant(
+            "move+1",
+            OFF_BY_ONE,
+            "every particle can be moved rear first by [x_i] + 1 sites "
+            "without collision (i + [x_i] + 1 < i_+)",
+            lambda i: admissible_with_margin(i.config, i.boundary),
+        ),
+    ),
+    "mass-conservation": (
+        some_particle_moves,
+        Variant(
+            "bound-0",
+            OFF_BY_ONE,
+            "the bound 2 replaced by 0 (the sharp bound 1 holds: mass-conservation:sharp)",
+            mass_conserved(0),
+        ),
+    ),
+    "mass-conservation:sharp": (
+        some_particle_moves,
+        Variant("bound-0", OFF_BY_ONE, "the bound 1 replaced by 0", mass_conserved(0)),
+    ),
+    "vel-lim": (
+        two_particles,
+        Variant(
+            "bound-1", OFF_BY_ONE, "w v replaced by w v - 1", vel_lim(lambda a, v: w(0, a) * v - 1)
+        ),
+    ),
+    "vel-lim-corrected": (
+        two_particles,
+        Variant(
+            "bound-1",
+            OFF_BY_ONE,
+            "ceil(v/a) v replaced by ceil(v/a) v - 1",
+            vel_lim(lambda a, v: ceil(v / a) * v - 1),
+        ),
+    ),
+    "num-part": (
+        lambda i: n_particles(i.config, 0, jam_of(i)[1]) >= 2,
+        Variant("floor", OFF_BY_ONE, "ceil(W/w) replaced by floor(W/w)", num_part_floor),
+    ),
+    **{
+        cid: (
+            particle_behind,
+            Variant("tau+1", OFF_BY_ONE, "tau(J) = W(BA(J)) + 1", theorem_2_1_plus_one(cond)),
+        )
+        for cid, cond in (
+            ("thm-2.1", "printed"),
+            ("thm-2.1-shifted-cond", "shifted"),
+            ("thm-2.1-corrected", "corrected"),
+        )
+    },
+    "jam-one-change": (
+        lives_a_step,
+        Variant(
+            "strict",
+            STRONGER,
+            "the leader leaving and a particle joining never happen in "
+            "the same step (jam-one-change:strict, docs/ERRATA.md E15)",
+            jam_one_change_strict,
+        ),
+    ),
+    "jam-one-change:strict": (
+        lives_a_step,
+        Variant(
+            "no-change", STRONGER, "no particle leaves or joins in any step", jam_never_changes
+        ),
+    ),
+    "ba-first-hole": (
+        basin_inside,
+        Variant(
+            "two-holes",
+            OFF_BY_ONE,
+            "the first two sites k, k + 1 of x[k, m] are holes",
+            ba_first_two_holes,
+        ),
+    ),
+    "ba-shift:printed": (
+        both(lives_a_step, basin_inside),
+        Variant("shift-2", OFF_BY_ONE, "shifted by 2 positions", ba_moves("printed", "shift", 2)),
+    ),
+    "ba-weight:printed": (
+        lives_a_step,
+        Variant(
+            "weight-2", OFF_BY_ONE, "the weight decreases by 2", ba_moves("printed", "weight", 2)
+        ),
+    ),
+    "ba-weight:corrected": (
+        lives_a_step,
+        Variant(
+            "weight-2", OFF_BY_ONE, "the weight decreases by 2", ba_moves("corrected", "weight", 2)
+        ),
+    ),
+    "life-cond-automatic": (
+        both(lives_a_step, basin_inside),
+        Variant(
+            "i<=3",
+            ADDED,
+            "the inequalities for i = 1, 2, 3",
+            lambda i: life_cond_automatic(i, (1, 2, 3)),
+        ),
+    ),
+    "leader-once-per-w": (
+        two_departures,
+        Variant("w+1", OFF_BY_ONE, "departures w + 1 apart", lambda i: leader_once_per_w(i, 1)),
+    ),
+    "hole-per": (
+        holes_to_pass,
+        Variant(
+            "w+1", OFF_BY_ONE, "the hole moves once per w + 1 steps", lambda i: hole_per_w(i, 1)
+        ),
+    ),
+    "a>=v:no-growth": (
+        both(lives_a_step, particle_behind),
+        Variant(
+            "strict",
+            STRICT,
+            "|J(t+1)| < |J(t)|",
+            strict_decrease,
+        ),
+    ),
+    "a>=v:only-free": (
+        both(has_holes_and_particles, not_free),
+        Variant(
+            "particles-only",
+            DROPPED,
+            "only free flowing particles (the free holes dropped): "
+            "every particle has velocity 1 in every state of the cycle",
+            only_free_particles,
+        ),
+    ),
+    "fd": (
+        both(has_particles, not_free),
+        Variant(
+            "no-upper",
+            DROPPED,
+            "the indicator term dropped: V = min{v, (1/rho - 1)/w}",
+            fd_lower_only,
+            RING_ENLARGED,
+        ),
+    ),
+    "ub-free": (
+        both(rho_below_gamma1, not_free),
+        Variant(
+            "gamma2",
+            MOVED,
+            "rho < gamma_2 (in place of gamma_1) implies not ultimately jammed",
+            lambda i: density(i.config) >= gamma2(i.v) or not ultimately_jammed(i),
+            ring_enlarged("the full ring was searched already"),
+        ),
+    ),
+    "vel-jammed": (
+        ultimately_jammed,
+        Variant(
+            "w+1",
+            OFF_BY_ONE,
+            "V = (1/rho - 1)/(w + 1)",
+            lambda i: not ultimately_jammed(i) or ring_velocity(i) == lower_branch_w_plus_one(i),
+            RING_ENLARGED,
+        ),
+    ),
+    "nec-in-many-jams": (
+        rho_above_gamma2,
+        Variant(
+            ">=",
+            LOOSE,
+            "rho >= gamma_2 implies ultimately jammed",
+            lambda i: density(i.config) < gamma2(i.v) or ultimately_jammed(i),
+            RING_ENLARGED_HOLES,
+        ),
+    ),
+    "thm-3.1a": (
+        both(rho_below_gamma1, not_free),
+        Variant(
+            "gamma2",
+            MOVED,
+            "rho < gamma_2 (in place of gamma_1) -> V = 1 (rho <= gamma_1 "
+            "would survive: both branches meet there, V = 1)",
+            thm_3_1_variant("a"),
+            RING_ENLARGED,
+        ),
+    ),
+    "thm-3.1b": (
+        both(rho_above_gamma1, lambda i: not ultimately_jammed(i), not_free),
+        Variant(
+            "free-at-0",
+            STRONGER,
+            "not ultimately jammed -> x has no particle slower than v at t = 0",
+            thm_3_1_variant("b"),
+            RING_ENLARGED,
+        ),
+    ),
+    "thm-3.1b:holes": (
+        both(rho_above_gamma1, lambda i: not ultimately_jammed(i), not_free),
+        Variant(
+            "free-at-0",
+            STRONGER,
+            "not ultimately jammed -> x has no particle slower than v at "
+            "t = 0 (killed only by rings whose jams all dissolve)",
+            thm_3_1_variant("b"),
+            RING_ENLARGED_HOLES,
+        ),
+    ),
+    "thm-3.1c": (
+        both(rho_above_gamma1, ultimately_jammed),
+        Variant("w+1", OFF_BY_ONE, "V = (1/rho - 1)/(w + 1)", thm_3_1_variant("c"), RING_ENLARGED),
+    ),
+    "thm-3.1d": (
+        rho_above_gamma2,
+        Variant(
+            ">=", LOOSE, "rho >= gamma_2 -> V = (1/rho - 1)/w", thm_3_1_variant("d"), RING_ENLARGED
+        ),
+    ),
+    "lemma-3.8": (
+        particle_behind,
+        Variant(
+            "negated",
+            "conclusion negated (two instances, the construction has no free parameter)",
+            "no particle left of B_3 is in its basin",
+            lemma_3_8_negated,
+        ),
+    ),
+    "thm-4.1-count": (
+        leader_at_rest_with_basin,
+        Variant("N+1", OFF_BY_ONE, "N = w M + M + 1", thm_4_1_count_plus_one),
+    ),
+    "thm-4.1": (
+        instability_nontrivial,
+        Variant(
+            "left-end-1",
+            OFF_BY_ONE,
+            "the BA covers [n~_{i-1}, n~_i] (the particle stopped at n~_{i-1} too)",
+            instability_one_site_more,
+            "free windows of up to 16 sites (14 at a = 1/3, 1/4) from the paper's site 1, were "
+            "windows of up to 7 sites starting with a particle, where n_1 was always the first "
+            "site (nonvacuous 0); the variant is refuted at 3 sites",
+        ),
+    ),
+    "thm-4.2": (
+        not_a_centre,
+        Variant(
+            "same-V",
+            STRONGER,
+            "y is ultimately jammed with V(y) = (1/rho(y) - 1)/w",
+            stability_same_velocity,
+        ),
+    ),
+    "jam-growth": (
+        lambda i: len(i.config) >= 5,
+        Variant(
+            "every-step",
+            OFF_BY_ONE,
+            "the leader leaves at every step (once per 1, not 2)",
+            growth_every_step,
+        ),
+    ),
+    **{
+        f"signed-nonnegative:{r}": (
+            negative_velocity,
+            Variant(
+                "steps-1",
+                OFF_BY_ONE,
+                "after at most ceil(v/a) - 1 steps",
+                signed_one_step_sooner(r),
+            ),
+        )
+        for r in ("figure", "literal")
+    },
+    **{
+        f"signed-adm-preservation:{r}": (
+            negative_velocity,
+            Variant(
+                "nonnegative",
+                STRONGER,
+                "the step is admissible and every velocity is >= 0",
+                signed_adm_and_nonnegative(r),
+            ),
+        )
+        for r in ("figure", "literal")
+    },
+    "mass-conservation:signed": (
+        negative_velocity,
+        Variant(
+            "bound-1",
+            OFF_BY_ONE,
+            "the bound 2 replaced by 1 (the nonnegative case's)",
+            lambda i: signed_mass(i, 1),
+        ),
+    ),
+}
+
+CLAIMS = tuple(
+    replace(c, nonvacuous=SENSITIVITY[c.id][0], variant=SENSITIVITY[c.id][1])
+    if c.id in SENSITIVITY
+    else c
+    for c in CLAIMS
+)
+
+CLAIMS += RING_LAWS  # docs/RING-LAWS.md: claims about every ring of a size
 
 BY_ID: dict[str, Claim] = {c.id: c for c in CLAIMS}
 
