@@ -29,7 +29,7 @@ SOURCE = HERE / "python_impl.py"
 
 @dataclass(frozen=True)
 class Mutant:
-    """One wrong adapter: python_impl.py with ``old`` replaced by ``new`` (once)."""
+    """One wrong adapter: conformance/python_impl.py with ``old`` replaced by ``new`` (once)."""
 
     name: str
     bug: str
@@ -230,8 +230,8 @@ BY_NAME = {m.name: m for m in MUTANTS}
 
 
 def source(mutant: Mutant | None) -> str:
-    """python_impl.py with the mutant's edit (the file itself for None); the old text must
-    occur exactly once."""
+    """conformance/python_impl.py with the mutant's edit (the file itself for None); the old
+    text must occur exactly once."""
     text = SOURCE.read_text(encoding="utf-8")
     if mutant is None:
         return text

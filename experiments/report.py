@@ -110,7 +110,11 @@ def register_report(parser: argparse.ArgumentParser) -> None:
         "examples:\n  blank-traffic report loops h1.json h2.json\n"
         "  blank-traffic report starts-figure starts.png fd1.json fd2.json"
     )
-    parser.add_argument("table", choices=["loops", "starts", "starts-figure"])
+    parser.add_argument(
+        "table",
+        choices=["loops", "starts", "starts-figure"],
+        help="which table: loops, starts or starts-figure (see above)",
+    )
     parser.add_argument(
         "out", metavar="FILE", help="the first JSON file (starts-figure: the picture OUT)"
     )

@@ -16,9 +16,11 @@ from __future__ import annotations
 
 import ast
 import inspect
+import tempfile
 import textwrap
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 from types import ModuleType
 from typing import Any
 
@@ -27,7 +29,8 @@ import pytest
 pytest.importorskip("z3")
 pytest.importorskip("sympy")
 
-from blank_traffic.proofs import algebra, dynamics, lifetimes  # noqa: E402
+from blank_traffic.proofs import algebra, automata, dynamics, lifetimes  # noqa: E402
+from blank_traffic.proofs import certificate as cert  # noqa: E402
 from blank_traffic.proofs import encode as enc  # noqa: E402
 from blank_traffic.proofs.checks import BY_ID  # noqa: E402
 from blank_traffic.proofs.verdicts import (  # noqa: E402
@@ -108,6 +111,28 @@ def signed_adm_small(budget: Budget) -> Outcome:
     )
 
 
+def grid(check_id: str) -> Callable[[Budget], Outcome]:
+    """An every-length check run with its certificates written to a fresh directory, so
+    that a mutated rule builds (and is judged by) its own certificate and never touches the
+    committed ones."""
+
+    def run(budget: Budget) -> Outcome:
+        committed = automata.CERTIFICATES
+        automata.CERTIFICATES = Path(tempfile.mkdtemp(prefix="bt-cert-"))
+        try:
+            return BY_ID[check_id].run(budget)
+        finally:
+            automata.CERTIFICATES = committed
+
+    return run
+
+
+GRID = [
+    f"{claim}:grid-a={a}"
+    for a in automata.GRID_A
+    for claim in ("ba-weight:corrected", "thm-2.1-corrected")
+]
+
 #: check id -> (how it is run here, the verdict the unmutated check gives at that bound).
 RUNS: dict[str, tuple[Callable[[Budget], Outcome], str, str]] = {
     "adm-preservation": (BY_ID["adm-preservation"].run, PROVED, "registry bound"),
@@ -139,6 +164,7 @@ RUNS: dict[str, tuple[Callable[[Budget], Outcome], str, str]] = {
     ),
     "num-part": (lambda budget: algebra.num_part(budget), PROVED, "registry (symbolic)"),
     "fd-branches": (BY_ID["fd-branches"].run, PROVED, "registry (symbolic)"),
+    **{c: (grid(c), PROVED, "every length (automaton)") for c in GRID},
 }
 
 ROOM = Mutation(enc, "accelerate_window", ast.Sub, 1, ast.Add, "A: room i_+ - i - 1 -> i_+ - i + 1")
@@ -174,6 +200,7 @@ NUM_C = Mutation(algebra, "num_part", ast.Add, 0, ast.Sub, "W = w N + c -> w N -
 FD_LOWER = Mutation(
     algebra, "fd_expressions", ast.Sub, 0, ast.Add, "(e:00) lower: 1/rho - 1 -> 1/rho + 1"
 )
+CERT_LATE = Mutation(cert, "late", ast.Gt, 0, ast.GtE, "late arrival: R + w > 0 -> >= 0")
 FD_G1 = Mutation(algebra, "fd_expressions", ast.Add, 1, ast.Sub, "gamma_1: 1 + w v -> 1 - w v")
 
 #: (check id, mutation, expected): FAILS (refuted or unknown) or SURVIVES.
@@ -214,6 +241,7 @@ TABLE: list[tuple[str, Mutation, str]] = [
     ("num-part", NUM_C, UNKNOWN),
     ("fd-branches", FD_LOWER, UNKNOWN),
     ("fd-branches", FD_G1, UNKNOWN),
+    *[(c, CERT_LATE, UNKNOWN) for c in GRID],
 ]
 
 _controls: dict[str, str] = {}
