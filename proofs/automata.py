@@ -8,8 +8,9 @@ checks of proofs/checks.py built on it.
   Proved when the explored automaton has no violating state; the certificate lists it.
 - ``thm-2.1-corrected:grid-a=A``: tau(J) = W(BA(J)), from the lemma by induction on the
   life-time (docs/PROOFS.md); proved when the lemma's certificate passes the checker.
-- ``thm-2.1:grid-a=A`` and ``ba-weight:printed:grid-a=A``: the printed readings, refuted by
-  the least shortest accepted word of their violation automata, replayed by the spec.
+- ``thm-2.1:grid-a=A``: the printed reading, refuted by the least shortest accepted word of
+  its violation automaton, replayed by the spec.  (``lemma_machine(a, "printed")`` is the
+  printed lemma's automaton; docs/PROOFS.md gives its least words, it is no prove check.)
 
 Only the standard library and the spec are imported (no z3).
 """
@@ -328,4 +329,3 @@ def refutation_check(machine: Callable[[Fraction], Machine]) -> Callable[[str], 
 
 
 printed_theorem_check = refutation_check(theorem_machine)
-printed_lemma_check = refutation_check(lambda a: lemma_machine(a, "printed"))

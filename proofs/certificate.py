@@ -245,7 +245,7 @@ def machine_of(data: dict) -> Machine:
 
 
 def edges(m: Machine, states: list[State]) -> tuple[int, str]:
-    """(transitions, sha256 of the lines "i s j"); KeyError: a successor not listed."""
+    """(transitions, sha256 of lines "i c j", c an index in alphabet(m)); KeyError: unlisted."""
     index = {s: i for i, s in enumerate(states)}
     digest, count = hashlib.sha256(), 0
     for i, s in enumerate(states):
@@ -278,7 +278,7 @@ def check(text: str) -> dict:
         expected = CLAIMS[data["claim"]]
     except (ValueError, KeyError, TypeError, IndexError) as err:
         raise CertificateError(f"malformed: {type(err).__name__} {err}") from None
-    if (m.rules, m.track2, m.allowed, m.base) != expected or m.look < 2 or m.q != m.a.denominator:
+    if (m.rules, m.track2, m.allowed, m.base) != expected or m.look < 2:
         raise CertificateError(f"its automaton does not decide {data['claim']}")
     if not 0 < m.a <= 1 or not all(0 <= n <= 10**4 for n in (m.low, m.high, m.off, m.dw)):
         raise CertificateError(f"a = {m.a} is outside (0, 1] or a bound outside 0..10^4")

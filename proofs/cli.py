@@ -9,7 +9,8 @@ Examples:
   blank-traffic prove --quiet --json proofs-report.json
   blank-traffic prove --check-certificate proofs/certificates/ba-weight-corrected-a1_2.json
 
-Each check is proved (for all inputs, by locality), verified-bounded (within the bound
+Each check is proved (for all inputs: by locality, symbolically, or for every window
+length by a complete automaton), verified-bounded (within the bound
 shown), refuted (a counterexample the spec confirms, printed under the table with the
 command that replays it) or unknown (out of time).  The exit status is 0 when every verdict
 and bound is the manifest's, 1 when one differs, 2 on bad input.
