@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: install test verify lint proofs bench figures clean dist wheel-check search-quick search-full mutation
+.PHONY: install test test-all verify checks lint proofs bench figures clean dist wheel-check search-quick search-full mutation
 
 install: $(STAMP)
 
@@ -14,8 +14,13 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e '.[dev]'
 	touch $(STAMP)
 
+# The fast tier (every test not marked slow, tests/conftest.py SLOW_FILES), on 2 workers.
 test: install
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n 2 -m "not slow"
+
+# Both tiers, on 2 workers.
+test-all: install
+	$(BIN)/python -m pytest -n 2
 
 lint: install
 	$(BIN)/ruff check .
@@ -47,7 +52,13 @@ dist: install
 wheel-check: dist
 	PYTHON=$(PYTHON) .ci/wheel-check.sh
 
-verify: install lint test proofs search-quick wheel-check
+# The formal checks (one process, one core) beside lint, the search's quick tier and the
+# wheel check (one after the other on the other core); then both test tiers on 2 workers.
+checks: lint proofs search-quick wheel-check
+
+verify: install
+	$(MAKE) --no-print-directory -j2 --output-sync=target checks
+	$(MAKE) --no-print-directory test-all
 
 bench: install
 	$(BIN)/python bench/run.py
