@@ -44,7 +44,7 @@ from blank_traffic.spec import (
 )
 from blank_traffic.spec import jams as spec_jams
 from blank_traffic.spec import w as spec_w
-from blank_traffic.spec.notation import _tokens as notation_tokens
+from blank_traffic.spec.notation import tokens as notation_tokens
 
 #: Work limit (sites x steps of a diagram, particles x steps with --random); --max-work lifts it.
 MAX_WORK = 10**10

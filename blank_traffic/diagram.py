@@ -191,12 +191,12 @@ def token(value: Fraction, a: Fraction) -> str:
 def parse(text: str, a: Fraction) -> Config:
     """``spec.parse(text, a)``, reading each distinct token once (the spec reads a site by
     its token alone); on any error the spec's own message, which names the site."""
-    from blank_traffic.spec.notation import _tokens
+    from blank_traffic.spec.notation import tokens
 
     values: dict[str, Fraction] = {}
     out = []
     try:
-        for token in _tokens(text):
+        for token in tokens(text):
             value = values.get(token)
             if value is None:
                 value = values[token] = spec.parse(token + " .", a)[0]  # spaced: one token

@@ -769,7 +769,7 @@ def minimal_counterexample(claim: str, max_sites: int, a: str | None = None) -> 
     sites, at ``a`` or the claim's own values of a (blank-traffic search CLAIM --max-sites N
     [--a A]): the minimal counterexample and the count searched, or the domain searched."""
     from blank_traffic.search import engines
-    from blank_traffic.search.cli import describe_instance
+    from blank_traffic.search.describe import describe_instance
 
     a_values = None if a is None else [Fraction(a)]
     result = engines.run(BY_ID[claim], "exhaustive", max_sites=max_sites, a_values=a_values)

@@ -205,7 +205,7 @@ def atlas_experiment(
     from blank_traffic.output import provenance
     from blank_traffic.sweep import sweep
 
-    from .cli import MAX_WORK, atlas_work, check_work
+    from .work import MAX_WORK, atlas_work, check_work
 
     acc, vmax = parameters(a, v)
     check_atlas(acc, vmax, max_length)

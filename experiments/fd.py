@@ -57,9 +57,8 @@ def exact_period(ring: Any, period: int, shift: int) -> int:
     """The least P with T^P y = y exactly, for y on the cycle: the least multiple k p of
     the period up to rotation with k s = 0 modulo the ring's own rotational symmetry d."""
     import numpy as np
-    from blank_traffic.impl import _numpy
 
-    codes = _numpy.ring_codes(ring.positions, ring.velocities, ring.length, ring.units.vq)
+    codes = ring.codes()
     n = len(codes)
     d = ring.length
     for c in range(1, n):
@@ -187,7 +186,7 @@ def fundamental_diagram_experiment(
     if isinstance(starts, str) or not isinstance(starts, (list, tuple)) or not starts:
         raise ModelError(f"starts must be a nonempty list of {', '.join(FAMILIES)}")
     starts = check_starts(",".join(str(s) for s in starts), vmax)
-    from .cli import MAX_WORK, check_work, ring_work
+    from .work import MAX_WORK, check_work, ring_work
 
     rings = len(densities) * sum(seeds if s in RANDOM_FAMILIES else 1 for s in starts)
     check_work(rings * ring_work(length, acc, vmax), f"fd: {rings} rings", MAX_WORK)

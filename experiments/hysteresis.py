@@ -268,8 +268,8 @@ def hysteresis_experiment(
     from blank_traffic.output import provenance
     from blank_traffic.sweep import sweep
 
-    from .cli import MAX_WORK, check_work, ring_work
     from .common import check_length, check_seeds
+    from .work import MAX_WORK, check_work, ring_work
 
     acc, vmax = parameters(a, v)
     check_protocol(protocol)

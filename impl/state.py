@@ -304,6 +304,13 @@ class Ring(Chain):
 
     boundary = "ring"
 
+    def codes(self) -> np.ndarray:
+        """The ring read from its first particle as one code per particle (its gap ahead and
+        its velocity): equal codes up to a cyclic shift are equal rings up to rotation."""
+        from ._numpy import ring_codes
+
+        return ring_codes(self.positions, self.velocities, self.length, self.units.vq)
+
     def time_average_velocity(self, max_steps: int | None = None) -> Fraction:
         """lim L(x, i, t)/t, exactly (Lemma 2.2), as ``spec.time_average_velocity``.
 

@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import shlex
 import sys
 import textwrap
 from fractions import Fraction
@@ -29,8 +28,10 @@ from typing import TYPE_CHECKING, Any
 from blank_traffic.experiments.cli import count
 from blank_traffic.spec import ModelError, positive
 
+from .describe import describe_instance, instance_json, reading_of, replay_command
+
 if TYPE_CHECKING:
-    from .claims import Claim, Instance, Result
+    from .claims import Claim, Result
 
 WIDTH = 100
 
@@ -79,75 +80,6 @@ def find_claim(args: argparse.Namespace) -> Claim:
     if args.claim not in BY_ID:
         raise ModelError(f"no claim named {args.claim}; blank-traffic search --list shows them all")
     return BY_ID[args.claim]
-
-
-def replay_steps(inst: Instance) -> int:
-    """Enough steps to see the claim fail: a jam's whole life, a ring's way into its cycle."""
-    from blank_traffic.spec import lifetime, step
-
-    if inst.jam is not None:
-        return (lifetime(inst.config, inst.jam[0], inst.jam[1], inst.a, inst.v) or 0) + 1
-    if inst.particles is not None:
-        return math.ceil(inst.v / inst.a) + 1
-    if inst.boundary == "ring":
-        seen, x = set(), inst.config
-        while x not in seen:
-            seen.add(x)
-            x = step(x, inst.a, inst.v, "ring")
-        return len(seen)
-    return 2 * len(inst.config) + 2
-
-
-def notation(inst: Instance) -> str:
-    """The instance in the paper's notation."""
-    from blank_traffic.spec import render, render_signed
-
-    if inst.particles is not None:
-        sites = [i for i, _ in inst.particles] or [0]
-        return render_signed(inst.particles, inst.a, min(sites), max(sites) + 1, sep=" ")
-    return render(inst.config, inst.a, sep=" ")
-
-
-def describe_instance(inst: Instance) -> str:
-    parts = [f"a = {inst.a}", f"v = {inst.v}", inst.boundary]
-    if inst.jam is not None:
-        parts.append(f"jam x[{inst.jam[0]}, {inst.jam[1]}]")
-    return f"{notation(inst)}   ({', '.join(parts)})"
-
-
-def replay_command(inst: Instance, reading: str | None = None) -> str:
-    """The one command that shows the counterexample's orbit."""
-    words = ["blank-traffic", "simulate", notation(inst), "--a", str(inst.a), "--v", str(inst.v)]
-    if inst.particles is not None:
-        words += ["--signed", "--reading", reading or "figure"]
-    else:
-        words += ["--boundary", inst.boundary]
-    words += ["--steps", str(replay_steps(inst))]
-    if inst.jam is not None:
-        words.append("--jams")
-    return shlex.join(words)
-
-
-def reading_of(claim: Claim) -> str | None:
-    return claim.id.rsplit(":", 1)[-1] if claim.domain.signed and ":" in claim.id else None
-
-
-def instance_json(inst: Instance | None, claim: Claim) -> dict[str, Any] | None:
-    """A counterexample as JSON: the paper's notation, exact parameters as "p/q" strings."""
-    if inst is None:
-        return None
-    out: dict[str, Any] = {
-        "config": notation(inst),
-        "a": str(inst.a),
-        "v": str(inst.v),
-        "boundary": inst.boundary,
-    }
-    if inst.jam is not None:
-        out["jam"] = [inst.jam[0], inst.jam[1]]
-    if inst.particles is not None:
-        out["particles"] = [[i, str(z)] for i, z in inst.particles]
-    out["replay"] = replay_command(inst, reading_of(claim))
-    return out
 
 
 def result_json(result: Result, claim: Claim) -> dict[str, Any]:

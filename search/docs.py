@@ -91,7 +91,7 @@ def entry_lines(entry: dict[str, Any]) -> list[str]:
         if isinstance(cx["config"], str):
             config = cx["config"]
         else:
-            from .cli import notation
+            from .describe import notation
             from .engines import as_instance
 
             config = notation(as_instance(cx))
@@ -99,7 +99,7 @@ def entry_lines(entry: dict[str, Any]) -> list[str]:
         out.append(f"  - {kind}: `{config}` ({where})")
         replay = cx.get("replay")
         if replay is None:
-            from .cli import replay_command
+            from .describe import replay_command
             from .engines import as_instance
 
             inst = as_instance(cx)

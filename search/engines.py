@@ -120,7 +120,7 @@ def replayed(claim: Claim, inst: Instance) -> Instance:
 
 def undecided(claim: Claim, inst: Instance) -> str:
     """The refusal of a claim that failed on ``inst`` and holds on it when asked again."""
-    from .cli import describe_instance
+    from .describe import describe_instance
 
     return (
         f"claim {claim.id} failed on {describe_instance(inst)} during the search and holds on "
@@ -377,7 +377,7 @@ def as_instance(cx: dict[str, Any]) -> Instance:
 def search_symbolic(claim: Claim, budget: Budget) -> tuple[Result, list[dict[str, Any]]]:
     """Run the claim's proofs checks; the combined verdict and one record per check."""
     from blank_traffic.proofs.checks import BY_ID
-    from blank_traffic.proofs.cli import run_check
+    from blank_traffic.proofs.run import run_check
 
     start = time.monotonic()
     records = []
@@ -463,7 +463,7 @@ def out_of_time(budget: float | None) -> str:
     """The note of a search its budget ended, with the instance a user's claim was on."""
     note = f"; the budget of {budget} s ran out"
     if Seen.instance is not None:
-        from .cli import describe_instance
+        from .describe import describe_instance
 
         note += f" while the claim was evaluating {describe_instance(Seen.instance)}"
     return note

@@ -48,7 +48,7 @@ def search_entry(
     claim: Claim, result: Result, tier: str, sites: int, examples: int | None
 ) -> Entry:
     """A manifest entry of an exhaustive or random run."""
-    from .cli import instance_json
+    from .describe import instance_json
 
     avals, vvals = claim.domain.a_values, claim.domain.v_values
     bounds: dict[str, Any] = {
@@ -160,7 +160,7 @@ def run_search_tier(tier: str, scheduler: str | None = None, log: Any = None) ->
 
 def run_symbolic(timeout: float, ids: list[str] | None = None, log: Any = None) -> list[Entry]:
     from blank_traffic.proofs.checks import CHECKS
-    from blank_traffic.proofs.cli import run_check
+    from blank_traffic.proofs.run import run_check
 
     owner = claim_of_check()
     out = []

@@ -95,7 +95,7 @@ def run_variant(
     variant = claim.variant
     if variant is None:
         return None
-    from .cli import instance_json
+    from .describe import instance_json
     from .engines import run
 
     mutant = replace(claim, holds=variant.holds, batch=None, nonvacuous=None, variant=None)

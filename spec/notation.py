@@ -34,7 +34,9 @@ def _text(text: object) -> str:
     return text
 
 
-def _tokens(text: str) -> list[str]:
+def tokens(text: str) -> list[str]:
+    """The sites of a text in the paper's notation, one token each: whitespace-separated
+    when the text has inner spaces, else one character per site (a sign with the next)."""
     if any(ch.isspace() for ch in text.strip()):
         return text.split()
     out: list[str] = []
@@ -73,7 +75,7 @@ def parse(text: str, a: RationalLike) -> Config:
     """A configuration (Section 1, nonnegative velocities, holes -1) from the paper's notation."""
     acc = positive(a, "a")
     config = []
-    for site, token in enumerate(_tokens(_text(text))):
+    for site, token in enumerate(tokens(_text(text))):
         if token == ".":
             config.append(HOLE)
             continue
@@ -93,7 +95,7 @@ def parse_signed(text: str, a: RationalLike, origin: int = 0) -> Particles:
     start = whole(origin, "origin", least=None)
     return tuple(
         (start + site, _velocity(token, acc, site))
-        for site, token in enumerate(_tokens(_text(text)))
+        for site, token in enumerate(tokens(_text(text)))
         if token != "."
     )
 

@@ -1,0 +1,124 @@
+"""Import rules over every source file (imports inside functions counted, issue 16): library
+code never imports a command-line module, no module reaches into another package's private
+names, and the spec imports only the standard library and itself."""
+
+from __future__ import annotations
+
+import ast
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+#: Source directory -> the package it installs as (pyproject.toml package-dir).
+PACKAGES = {
+    "blank_traffic": "blank_traffic",
+    "spec": "blank_traffic.spec",
+    "impl": "blank_traffic.impl",
+    "proofs": "blank_traffic.proofs",
+    "search": "blank_traffic.search",
+    "reference": "blank_traffic.reference",
+    "experiments": "blank_traffic.experiments",
+}
+#: Modules that are the command line (they may import each other); experiments.report's
+#: main() is ``python -m blank_traffic.experiments.report``, the ``report`` subcommand.
+CLI = {"blank_traffic.cli", "blank_traffic.__main__", "blank_traffic.experiments.report"}
+
+
+def sources() -> list[tuple[str, Path]]:
+    out = []
+    for folder, package in PACKAGES.items():
+        for path in sorted((ROOT / folder).glob("*.py")):
+            name = package if path.stem == "__init__" else f"{package}.{path.stem}"
+            out.append((name, path))
+    return out
+
+
+def imports(module: str, path: Path) -> list[tuple[str, list[str], int]]:
+    """(imported module, names taken from it, line) for every import in the file."""
+    package = module if path.stem == "__init__" else module.rsplit(".", 1)[0]
+    found = []
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            found += [(alias.name, [], node.lineno) for alias in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                parts = package.split(".")
+                anchor = ".".join(parts[: len(parts) - node.level + 1])
+                base = f"{anchor}.{base}" if base else anchor
+            names = [alias.name for alias in node.names]
+            found.append((base, names, node.lineno))
+            # ``from . import cli`` names a module, not a value
+            found += [(f"{base}.{n}", [], node.lineno) for n in names if n == "cli"]
+    return found
+
+
+def is_cli(module: str) -> bool:
+    return module in CLI or module.endswith(".cli")
+
+
+def top(module: str) -> str:
+    """The package a blank_traffic module belongs to (blank_traffic.search, ...)."""
+    parts = module.split(".")
+    return ".".join(parts[:2]) if len(parts) > 1 and module != "blank_traffic" else module
+
+
+SOURCES = sources()
+
+
+def shown(path: Path) -> Path:
+    return path.relative_to(ROOT) if path.is_relative_to(ROOT) else path
+
+
+def test_the_rules_see_every_layer() -> None:
+    names = {name for name, _ in SOURCES}
+    assert {"blank_traffic.spec", "blank_traffic.search.cli", "blank_traffic.proofs.run"} <= names
+    assert len(SOURCES) > 60
+
+
+@pytest.mark.parametrize(("module", "path"), SOURCES, ids=[n for n, _ in SOURCES])
+def test_library_code_never_imports_the_command_line(module: str, path: Path) -> None:
+    if is_cli(module):
+        return
+    bad = [(m, line) for m, _, line in imports(module, path) if is_cli(m)]
+    assert not bad, f"{shown(path)} imports a command-line module: {bad}"
+
+
+@pytest.mark.parametrize(("module", "path"), SOURCES, ids=[n for n, _ in SOURCES])
+def test_no_private_names_across_packages(module: str, path: Path) -> None:
+    bad = []
+    for target, names, line in imports(module, path):
+        if not target.startswith("blank_traffic") or top(target) == top(module):
+            continue
+        private = [p for p in target.split(".") if p.startswith("_") and not p.startswith("__")]
+        private += [n for n in names if n.startswith("_") and not n.startswith("__")]
+        if private:
+            bad.append((target, private, line))
+    assert not bad, f"{shown(path)} reaches into private names: {bad}"
+
+
+def test_the_spec_imports_only_the_standard_library_and_itself() -> None:
+    stdlib = sys.stdlib_module_names
+    for module, path in SOURCES:
+        if top(module) != "blank_traffic.spec":
+            continue
+        for target, _, line in imports(module, path):
+            root = target.split(".")[0]
+            assert root in stdlib or top(target) == "blank_traffic.spec", (path.name, target, line)
+
+
+def test_the_rules_can_fail(tmp_path: Path) -> None:
+    """A library file that imports a command line and a private engine module is caught."""
+    bad = tmp_path / "engines.py"
+    bad.write_text(
+        "def f():\n    from .cli import describe\n    from blank_traffic.impl import _numpy\n"
+    )
+    found = imports("blank_traffic.search.engines", bad)
+    assert ("blank_traffic.search.cli", ["describe"], 2) in found
+    assert ("blank_traffic.impl", ["_numpy"], 3) in found
+    with pytest.raises(AssertionError, match="command-line module"):
+        test_library_code_never_imports_the_command_line("blank_traffic.search.engines", bad)
+    with pytest.raises(AssertionError, match="private names"):
+        test_no_private_names_across_packages("blank_traffic.search.engines", bad)
