@@ -125,7 +125,7 @@ def record_rows(record: Record, cols: tuple[int, int, int, int]) -> list[str]:
 def counterexample_lines(record: Record) -> list[str]:
     """Under a refuted check: its counterexample in the paper's notation and the command
     that replays it."""
-    from blank_traffic.search.cli import describe_instance, replay_command
+    from blank_traffic.search.describe import describe_instance, replay_command
     from blank_traffic.search.engines import as_instance
 
     cx = record["counterexample"]
