@@ -120,7 +120,7 @@ def claim_section(claim: Claim, entries: list[dict[str, Any]]) -> list[str]:
         + (f"; symbolic checks: {', '.join(claim.symbolic)}" if claim.symbolic else ""),
     ]
     if claim.variant is not None and claim.variant.enlarged:
-        out.append(f"- domain enlarged to refute its variant: {claim.variant.enlarged}")
+        out.append(f"- quick-tier domain enlarged (issue 18): {claim.variant.enlarged}")
     for entry in entries:
         out += entry_lines(entry)
     out.append("")
