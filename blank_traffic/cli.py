@@ -20,16 +20,6 @@ from typing import IO, Any
 from blank_traffic import __version__, diagram
 from blank_traffic.experiments.cli import register_atlas, register_fd, register_hysteresis
 from blank_traffic.experiments.report import register_report
-from blank_traffic.output import (
-    PAPER,
-    atomic_path,
-    claims_stdout,
-    provenance,
-    reserve_stdout,
-    set_command,
-)
-from blank_traffic.output import check_outputs as check_files
-from blank_traffic.progress import Progress
 from blank_traffic.proofs.cli import register as register_prove
 from blank_traffic.reference.cli import register_conformance, register_vectors
 from blank_traffic.search.cli import register as register_search
@@ -45,10 +35,20 @@ from blank_traffic.spec import (
 from blank_traffic.spec import jams as spec_jams
 from blank_traffic.spec import w as spec_w
 from blank_traffic.spec.notation import tokens as notation_tokens
+from blank_traffic.support.output import (
+    PAPER,
+    atomic_path,
+    claims_stdout,
+    provenance,
+    reserve_stdout,
+    set_command,
+)
+from blank_traffic.support.output import check_outputs as check_files
+from blank_traffic.support.progress import Progress
 
 #: Work limit (sites x steps of a diagram, particles x steps with --random); --max-work lifts it.
 MAX_WORK = 10**10
-#: Seconds a run goes before its progress bar is drawn (blank_traffic.progress).
+#: Seconds a run goes before its progress bar is drawn (blank_traffic.support.progress).
 PROGRESS_DELAY = 1.0
 #: Bytes a site of a parsed configuration takes, for the memory estimate of a diagram.
 BYTES_PER_SITE = 200
@@ -268,15 +268,15 @@ def check_outputs(args: argparse.Namespace) -> None:
 
 
 def plotter(option: str) -> Any:
-    """blank_traffic.plot, once matplotlib is known to be installed."""
-    from blank_traffic.extras import require
+    """blank_traffic.support.plot, once matplotlib is known to be installed."""
+    from blank_traffic.support.extras import require
 
     require("matplotlib", f"simulate {option}")
     try:
-        import blank_traffic.plot as plot
+        import blank_traffic.support.plot as plot
     except ImportError:
         raise ModelError(
-            f"simulate {option}: this version has no blank_traffic.plot to draw with"
+            f"simulate {option}: this version has no blank_traffic.support.plot to draw with"
         ) from None
     return plot
 
@@ -291,7 +291,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
                 "--random prints a summary; --jams, --signed, --png and --svg "
                 "need a configuration (CONFIG or --config-file)"
             )
-        from blank_traffic.extras import require
+        from blank_traffic.support.extras import require
 
         require("numpy", "simulate --random")
         from blank_traffic.impl.cli import simulate_random
@@ -574,7 +574,7 @@ def _is_terminal(stream: IO[str]) -> bool:
 
 
 def draw(states: list[Config], args: argparse.Namespace) -> None:
-    """--png / --svg: the space-time picture by blank_traffic.plot (matplotlib)."""
+    """--png / --svg: the space-time picture by blank_traffic.support.plot (matplotlib)."""
     for option, path in (("--png", args.png), ("--svg", args.svg)):
         if path is not None:
             plotter(option).space_time(states, args.a, args.v, path)
@@ -868,7 +868,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 def missing_extra(err: ModuleNotFoundError) -> str | None:
     """The one line for an optional dependency that is not installed (the extra that
     provides it), or None when the missing module is not one of ours to name."""
-    from blank_traffic.extras import EXTRA_OF
+    from blank_traffic.support.extras import EXTRA_OF
 
     top = (err.name or "").split(".")[0]
     if top not in EXTRA_OF:

@@ -202,8 +202,8 @@ def atlas_experiment(
     a: object, v: object, max_length: int, scheduler: str | None = None
 ) -> dict[str, Any]:
     """The atlas as JSON-ready data (every V exact)."""
-    from blank_traffic.output import provenance
-    from blank_traffic.sweep import sweep
+    from blank_traffic.support.output import provenance
+    from blank_traffic.support.sweep import sweep
 
     from .work import MAX_WORK, atlas_work, check_work
 

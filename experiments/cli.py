@@ -46,18 +46,18 @@ def check_outputs(args: argparse.Namespace, name: str) -> None:
     """Every output before any work (docs/DESIGN.md, Outputs): writable, pictures named
     with their suffix and drawable (matplotlib installed), no two on one path; the
     scheduler's address well formed."""
-    from blank_traffic.output import check_outputs as check_files
+    from blank_traffic.support.output import check_outputs as check_files
 
     outputs = [("--json", args.json), ("--png", args.png), ("--svg", args.svg)]
     if args.source is not None:
         outputs.insert(0, ("--from", args.source))  # never overwrite the file being read
     check_files(outputs, {"--png": ["png"], "--svg": ["svg"]})
     if args.png is not None or args.svg is not None:
-        from blank_traffic.extras import require
+        from blank_traffic.support.extras import require
 
         require("matplotlib", f"{name} {'--png' if args.png else '--svg'}")
     if args.scheduler is not None:
-        from blank_traffic.sweep import check_scheduler
+        from blank_traffic.support.sweep import check_scheduler
 
         check_scheduler(args.scheduler)
 
@@ -82,7 +82,7 @@ def resolve(args: argparse.Namespace, defaults: dict[str, Any]) -> None:
 
 def write_outputs(args: argparse.Namespace, data: dict[str, Any], draw: Any) -> None:
     """The JSON (with --from: the checked copy), then the pictures."""
-    from blank_traffic.output import write_json
+    from blank_traffic.support.output import write_json
 
     if args.json is not None:
         write_json(args.json, data)
@@ -155,7 +155,7 @@ def default_densities(length: int) -> list[Any]:
 
 
 def cmd_fd(args: argparse.Namespace) -> int:
-    from blank_traffic import plot
+    from blank_traffic.support import plot
 
     from .common import load, parameters, parse_densities, ring_count
     from .fd import RANDOM_FAMILIES, check_starts, fundamental_diagram_experiment
@@ -245,7 +245,7 @@ HYSTERESIS_DEFAULTS: dict[str, Any] = {
 
 
 def cmd_hysteresis(args: argparse.Namespace) -> int:
-    from blank_traffic import plot
+    from blank_traffic.support import plot
 
     from .common import load, parameters
     from .hysteresis import check_protocol, hysteresis_experiment
@@ -314,7 +314,7 @@ ATLAS_DEFAULTS: dict[str, Any] = {"a": "1/2", "v": "2", "max_length": 10, "max_w
 
 
 def cmd_atlas(args: argparse.Namespace) -> int:
-    from blank_traffic import plot
+    from blank_traffic.support import plot
 
     from .atlas import atlas_experiment, check_atlas
     from .common import load, parameters

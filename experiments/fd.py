@@ -170,9 +170,8 @@ def fundamental_diagram_experiment(
 ) -> dict[str, Any]:
     """The whole diagram as JSON-ready data (every number exact, "p/q")."""
     from blank_traffic.spec.params import whole
-
-    from blank_traffic.output import provenance
-    from blank_traffic.sweep import sweep
+    from blank_traffic.support.output import provenance
+    from blank_traffic.support.sweep import sweep
 
     from .common import check_length
 

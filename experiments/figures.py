@@ -149,7 +149,7 @@ FIGURES: dict[str, Callable[[], dict[str, Any]]] = {
 
 def draw(name: str, data: dict[str, Any], path: str) -> None:
     """The picture of figure ``name`` from its data."""
-    from blank_traffic import plot
+    from blank_traffic.support import plot
 
     a = Fraction(data["a"]) if "a" in data else None
     if name in ("introduction", "jam-growth"):
@@ -191,7 +191,7 @@ def finite_diagram(a: Fraction, v: int, length: int) -> list[list[str]]:
 
 def maximal_loops(a: str = HEADLINE[0], length: int = HEADLINE[1]) -> dict[str, Any]:
     """The maximal loop for each v of ``HEADLINE``, compact: per path [M, V] pairs."""
-    from blank_traffic.output import provenance
+    from blank_traffic.support.output import provenance
 
     from .hysteresis import loop
 
@@ -214,7 +214,7 @@ def maximal_loops(a: str = HEADLINE[0], length: int = HEADLINE[1]) -> dict[str, 
 def headline_figure(data: dict[str, Any], path: str) -> None:
     """One panel per v: (e:00) in grey (plot.draw_fd), the finite-L diagram's values as
     small grey dots, the maximal loop going up (blue) and coming down (red)."""
-    from blank_traffic import plot
+    from blank_traffic.support import plot
 
     plt = plot._pyplot()
     a, length = Fraction(data["a"]), data["length"]
@@ -250,7 +250,7 @@ def stable(data: dict[str, Any]) -> dict[str, Any]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from blank_traffic.output import write_json
+    from blank_traffic.support.output import write_json
 
     args = sys.argv[1:] if argv is None else argv
     if args[:1] == ["maximal"]:  # the headline picture: docs/hysteresis/maximal-a1_2-L1000

@@ -40,8 +40,7 @@ from fractions import Fraction
 from typing import Any
 
 from blank_traffic.spec import ModelError, render
-
-from blank_traffic.progress import Progress
+from blank_traffic.support.progress import Progress
 
 from .common import KINDS, branch, critical, frac, parameters
 
@@ -265,8 +264,8 @@ def hysteresis_experiment(
     scheduler: str | None = None,
 ) -> dict[str, Any]:
     """The loops as JSON-ready data: one loop per seed (one for gentle)."""
-    from blank_traffic.output import provenance
-    from blank_traffic.sweep import sweep
+    from blank_traffic.support.output import provenance
+    from blank_traffic.support.sweep import sweep
 
     from .common import check_length, check_seeds
     from .work import MAX_WORK, check_work, ring_work

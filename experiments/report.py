@@ -73,7 +73,7 @@ def starts(paths: list[str]) -> list[str]:
 
 def cmd_report(args: argparse.Namespace) -> int:
     """``blank-traffic report TABLE FILE...``."""
-    from blank_traffic.output import check_outputs
+    from blank_traffic.support.output import check_outputs
 
     if args.table == "starts-figure":
         if not args.files:
@@ -85,10 +85,10 @@ def cmd_report(args: argparse.Namespace) -> int:
             [*(("FILE", path) for path in args.files), ("OUT", args.out)],
             {"OUT": ["png", "svg"]},
         )
-        from blank_traffic.extras import require
+        from blank_traffic.support.extras import require
 
         require("matplotlib", "report starts-figure")
-        from blank_traffic import plot
+        from blank_traffic.support import plot
 
         plot.random_starts_figure(
             [load(path, "fd", "report starts-figure") for path in args.files], args.out

@@ -95,8 +95,9 @@ def run_chunks(
 ) -> RunStats:
     """``state.run(steps, record=True)`` in chunks: the jams after each step are aggregated
     into RunStats chunk by chunk and the chunk's records dropped; a progress bar
-    (blank_traffic.progress) is drawn on ``stream`` (default stderr) when it is a terminal."""
-    from blank_traffic.progress import Progress
+    (blank_traffic.support.progress) is drawn on ``stream`` (default stderr) when it is a
+    terminal."""
+    from blank_traffic.support.progress import Progress
 
     stats = RunStats()
     state._check_run(steps)  # positions after the whole run fit in int64: refuse now, not late
@@ -182,8 +183,9 @@ def summary_json(state: Chain, stats: RunStats, length: int, seed: int) -> dict[
 def simulate_random(args: argparse.Namespace, stream: TextIO | None = None) -> int:
     """The ``simulate --random N L`` command: check sizes, work and memory, run on the
     engine in chunks, print the summary (and write it with --json)."""
+    from blank_traffic.support.output import provenance, write_json
+
     from blank_traffic.cli import check_budget
-    from blank_traffic.output import provenance, write_json
 
     n, length = args.random
     a, v = positive(args.a, "a"), positive(args.v, "v")

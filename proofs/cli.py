@@ -164,8 +164,7 @@ def table(records: list[Record]) -> list[str]:
 def selected(ids: list[str]) -> list[Check]:
     """The checks named (check ids, or claim ids standing for all their checks)."""
     from blank_traffic.search.registry import BY_ID as CLAIMS
-
-    from blank_traffic.extras import require
+    from blank_traffic.support.extras import require
 
     require("z3", "blank-traffic prove")
     require("sympy", "blank-traffic prove")
@@ -246,7 +245,7 @@ def refuse_ignored(args: argparse.Namespace) -> None:
 
 
 def cmd_prove(args: argparse.Namespace) -> int:
-    from blank_traffic.output import check_writable, provenance, write_json
+    from blank_traffic.support.output import check_writable, provenance, write_json
 
     timeout = check_timeout(args.timeout)
     refuse_ignored(args)

@@ -39,7 +39,7 @@ def register_vectors(parser: argparse.ArgumentParser) -> None:
 def cmd_generate(args: argparse.Namespace) -> int:
     from pathlib import Path
 
-    from blank_traffic.output import check_writable
+    from blank_traffic.support.output import check_writable
 
     from .vectors import write
 
@@ -52,7 +52,7 @@ def cmd_generate(args: argparse.Namespace) -> int:
 
 
 def cmd_trace(args: argparse.Namespace) -> int:
-    from blank_traffic.output import check_writable, write_text
+    from blank_traffic.support.output import check_writable, write_text
 
     from .trace import ROOT, render
 
@@ -216,7 +216,7 @@ def cmd_conformance(args: argparse.Namespace) -> int:
     if not command:
         raise ModelError("conformance needs the adapter's command after --, e.g. -- ./blank_step")
     if args.report is not None:
-        from blank_traffic.output import check_writable
+        from blank_traffic.support.output import check_writable
 
         check_writable(args.report, "--report")
     vectors = load(args.vectors)
@@ -245,7 +245,7 @@ def cmd_conformance(args: argparse.Namespace) -> int:
         print(line)
     sys.stdout.flush()
     if args.report is not None:
-        from blank_traffic.output import write_json
+        from blank_traffic.support.output import write_json
 
         write_json(args.report, report_json(run.results, run.not_run, run))
     return exit_status(run)

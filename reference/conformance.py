@@ -716,7 +716,7 @@ def exit_status(run: Run) -> int:
 def report_json(
     results: list[CaseResult], not_run: list[Case], run: Run | None = None
 ) -> dict[str, Any]:
-    from blank_traffic.output import provenance
+    from blank_traffic.support.output import provenance
 
     return {
         "provenance": provenance(),

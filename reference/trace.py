@@ -24,7 +24,16 @@ from typing import Any
 ARXIV = "arXiv:math/0408240"
 ROOT = Path(__file__).resolve().parent.parent
 #: Packages whose docstrings may cite labels (the folders in the repository).
-PACKAGES = ("spec", "impl", "proofs", "reference", "blank_traffic", "search", "experiments")
+PACKAGES = (
+    "spec",
+    "support",
+    "impl",
+    "proofs",
+    "reference",
+    "blank_traffic",
+    "search",
+    "experiments",
+)
 
 LABEL_RE = re.compile(r"(?<![\w/.])((?:e|eq|ineq|l|t|f|ex|s):[A-Za-z0-9]+(?:-+[A-Za-z0-9]+)*)")
 NAMED_RE = re.compile(r"\b(Theorem|Lemma|Corollary|Fig\.|Figure|Section) ?~?(\d+(?:\.\d+)?)\b")
@@ -468,7 +477,7 @@ def main() -> None:
     reference/labels.json from it; always rewrite docs/TRACEABILITY.md."""
     import sys
 
-    from blank_traffic.output import write_text
+    from blank_traffic.support.output import write_text
 
     if len(sys.argv) > 1:
         tex = Path(sys.argv[1]).read_text(encoding="utf-8")

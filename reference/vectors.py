@@ -635,7 +635,7 @@ def write(out_dir: str | Path) -> list[Path]:
     """Generate into ``out_dir`` (which must exist), each file written atomically.  The
     tcIds already published are those of the files in ``out_dir`` when it has them all,
     else of the shipped ones."""
-    from blank_traffic.output import write_text
+    from blank_traffic.support.output import write_text
 
     folder = Path(out_dir)
     if not folder.is_dir():

@@ -148,7 +148,7 @@ def list_lines() -> list[str]:
 
 
 def cmd_search(args: argparse.Namespace) -> int:
-    from blank_traffic.output import check_writable, provenance, write_json
+    from blank_traffic.support.output import check_writable, provenance, write_json
 
     if args.list:
         for line in list_lines():
@@ -176,7 +176,7 @@ def cmd_search(args: argparse.Namespace) -> int:
     if args.json is not None:
         check_writable(args.json, "--json")
     if args.scheduler is not None:
-        from blank_traffic.sweep import check_scheduler
+        from blank_traffic.support.sweep import check_scheduler
 
         check_scheduler(args.scheduler)
     claim = find_claim(args)

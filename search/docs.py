@@ -160,7 +160,7 @@ def render_claims(manifest: dict[str, Any]) -> str:
 
 
 def write_claims(path: str | Path = CLAIMS_MD) -> None:
-    from blank_traffic.output import write_text
+    from blank_traffic.support.output import write_text
 
     from .manifest import load
 

@@ -159,7 +159,7 @@ def search_listed(
     budget: Budget,
 ) -> Result:
     """Evaluate the listed instances in order; the first failure is the minimal one."""
-    from blank_traffic.progress import Progress
+    from blank_traffic.support.progress import Progress
 
     start = time.monotonic()
     instances = listed_instances(claim, max_sites, avals, vvals)
@@ -202,7 +202,7 @@ def search_exhaustive(
         from . import exhaustive
     except ImportError as err:  # pragma: no cover - until the engine lands
         raise ModelError(f"the exhaustive engine is not available here ({err})") from None
-    from blank_traffic.progress import Progress
+    from blank_traffic.support.progress import Progress
 
     with Progress(max_sites, f"search {claim.id} (sites)") as bar:
         result = exhaustive.search(

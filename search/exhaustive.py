@@ -29,8 +29,7 @@ from fractions import Fraction
 from typing import Any
 
 from blank_traffic.spec import ModelError, jams, positive
-
-from blank_traffic.sweep import check_scheduler, sweep
+from blank_traffic.support.sweep import check_scheduler, sweep
 
 from . import enumerate as en
 from .claims import Claim, Domain, Instance, Result
@@ -371,7 +370,7 @@ def search(
     module docstring) for the minimal counterexample, replayed through ``claim.holds``.
 
     ``scheduler``: a dask.distributed address; each layer is split into shards by prefix
-    and run through ``blank_traffic.sweep.sweep``, the least failure merged in the order
+    and run through ``blank_traffic.support.sweep.sweep``, the least failure merged in the order
     above, so the result is the in-process one.  ``budget``: seconds; when exceeded,
     verdict "unknown" with the instances examined so far (checked between chunks).
     ``census``: do not stop at the first failing layer (count every failure; the

@@ -214,7 +214,7 @@ def mismatches(entries: list[Entry], manifest: dict[str, Any], complete: bool) -
 
 
 def write(entries: list[Entry], path: Path = MANIFEST) -> None:
-    from blank_traffic.output import write_json
+    from blank_traffic.support.output import write_json
 
     data = {
         "comment": (
@@ -238,7 +238,7 @@ def validate(data: dict[str, Any]) -> None:
 
 def run_tier(tier: str, check: bool, json_path: str | None, scheduler: str | None) -> int:
     """``search --all``: run the tier, print one line per entry, compare when asked."""
-    from blank_traffic.output import provenance, write_json
+    from blank_traffic.support.output import provenance, write_json
 
     start = time.monotonic()
     entries = run_search_tier(tier, scheduler, log=sys.stderr)

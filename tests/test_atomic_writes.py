@@ -7,7 +7,7 @@ prefix).  A SIGKILL cannot be cleaned up after, so such stale temporaries are al
 they are hidden files, never read by the project, and a later successful write still
 replaces NAME atomically (the decision is recorded in docs/RELIABILITY.md).
 
-Writers covered: ``blank_traffic.output.write_json``, ``write_text`` and ``atomic_path``
+Writers covered: ``blank_traffic.support.output.write_json``, ``write_text`` and ``atomic_path``
 (the shared helpers every command uses), and ``blank-traffic prove --json``.  A second
 kind of fault, an error raised in the middle of writing (a full disk, a bug), is injected
 in-process: the old file must survive it and no temporary may remain.
@@ -26,8 +26,7 @@ from pathlib import Path
 
 import pytest
 from blank_traffic.spec import ModelError
-
-from blank_traffic import output
+from blank_traffic.support import output
 
 SEED = 20261213
 OLD = '{"old": true}\n'
@@ -36,7 +35,7 @@ OLD = '{"old": true}\n'
 #: once imported, so the kill lands in the writing, not in the start-up.
 WRITER = r"""
 import sys
-from blank_traffic import output
+from blank_traffic.support import output
 kind, path, size = sys.argv[1], sys.argv[2], int(sys.argv[3])
 data = {"rows": [[i, str(i) * 3] for i in range(size)]}
 print("ready", flush=True)
@@ -322,7 +321,7 @@ def test_a_folder_is_refused_before_any_work(tmp_path: Path) -> None:
 
 UNWRITABLE = r"""
 import os, sys
-from blank_traffic import output
+from blank_traffic.support import output
 from blank_traffic.spec import ModelError
 os.setgid(65534); os.setuid(65534)
 try:

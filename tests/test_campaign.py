@@ -835,10 +835,10 @@ from blank_traffic.experiments import fd as _fd  # noqa: E402
 from blank_traffic.experiments import hysteresis as _hysteresis  # noqa: E402
 from blank_traffic.experiments import report as _report_module  # noqa: E402
 from blank_traffic.spec import constructions as _constructions  # noqa: E402
+from blank_traffic.support import output as _output  # noqa: E402
+from blank_traffic.support import sweep as _sweep  # noqa: E402
 
-from blank_traffic import output as _output  # noqa: E402
 from blank_traffic import strategies as _strategies  # noqa: E402
-from blank_traffic import sweep as _sweep  # noqa: E402
 
 ROOT = os.geteuid() == 0
 OLD_TEXT = '{"old": true}\n'

@@ -7,10 +7,10 @@ import argparse
 import re
 
 import pytest
+from blank_traffic.support.output import PAPER
 
 from blank_traffic import __version__
 from blank_traffic.cli import EXTENSIONS, build_parser, main, plain, summary_line
-from blank_traffic.output import PAPER
 
 
 def subparsers(parser: argparse.ArgumentParser) -> dict[str, argparse.ArgumentParser]:

@@ -241,7 +241,7 @@ def test_png_goes_through_the_plotting_module(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     pytest.importorskip("matplotlib")
-    pytest.importorskip("blank_traffic.plot")
+    pytest.importorskip("blank_traffic.support.plot")
     path = tmp_path / "fig.png"
     status, _, err = run(
         ["simulate", "01..1.", "--a", "1/2", "--steps", "3", "--png", str(path)], capsys

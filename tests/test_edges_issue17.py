@@ -17,11 +17,11 @@ from blank_traffic.experiments import schema
 from blank_traffic.experiments.common import load, ring_count
 from blank_traffic.spec import ModelError
 from blank_traffic.spec import constructions as cons
+from blank_traffic.support.progress import Progress
+from blank_traffic.support.sweep import check_scheduler, parse_scheduler
 
 from blank_traffic import spec
 from blank_traffic.cli import main
-from blank_traffic.progress import Progress
-from blank_traffic.sweep import check_scheduler, parse_scheduler
 
 HALF = Fraction(1, 2)
 

@@ -238,7 +238,7 @@ def test_without_matplotlib_a_picture_is_refused_before_the_run(
 
 
 def test_space_time_writes_png_and_svg(tmp_path: Path) -> None:
-    from blank_traffic import plot
+    from blank_traffic.support import plot
 
     states = spec.orbit(spec.parse("01..1.", HALF), HALF, 1, 6)
     for name in ("st.png", "st.svg"):

@@ -19,8 +19,7 @@ from fractions import Fraction  # noqa: E402
 
 from blank_traffic.experiments.fd import jobs_for, point  # noqa: E402
 from blank_traffic.experiments.hysteresis import loop  # noqa: E402
-
-from blank_traffic.sweep import sweep  # noqa: E402
+from blank_traffic.support.sweep import sweep  # noqa: E402
 
 
 def slow_square(job: int) -> int:

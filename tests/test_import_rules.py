@@ -15,6 +15,7 @@ ROOT = Path(__file__).resolve().parent.parent
 PACKAGES = {
     "blank_traffic": "blank_traffic",
     "spec": "blank_traffic.spec",
+    "support": "blank_traffic.support",
     "impl": "blank_traffic.impl",
     "proofs": "blank_traffic.proofs",
     "search": "blank_traffic.search",
@@ -97,6 +98,34 @@ def test_no_private_names_across_packages(module: str, path: Path) -> None:
         if private:
             bad.append((target, private, line))
     assert not bad, f"{shown(path)} reaches into private names: {bad}"
+
+
+#: What each floor may import besides the standard library and itself (its optional
+#: extras are imported inside functions, after extras.require names the missing one).
+FLOORS = {
+    "blank_traffic.spec": set(),
+    "blank_traffic.support": {
+        "blank_traffic",  # its __init__: __version__ only
+        "blank_traffic.spec",
+        "numpy",
+        "matplotlib",
+        "dask",
+        "distributed",
+    },
+}
+
+
+@pytest.mark.parametrize("floor", sorted(FLOORS))
+def test_the_floors_import_only_what_is_below_them(floor: str) -> None:
+    stdlib = sys.stdlib_module_names
+    for module, path in SOURCES:
+        if top(module) != floor:
+            continue
+        for target, _, line in imports(module, path):
+            root = target.split(".")[0]
+            ok = root in stdlib or top(target) == floor or top(target) in FLOORS[floor]
+            ok = ok or root in FLOORS[floor]
+            assert ok, f"{shown(path)}:{line} imports {target}"
 
 
 def test_the_spec_imports_only_the_standard_library_and_itself() -> None:

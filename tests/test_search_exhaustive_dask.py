@@ -1,5 +1,5 @@
 """The exhaustive engine on a real dask.distributed cluster (two worker processes started
-here): the layers split into shards by prefix, run through ``blank_traffic.sweep``, give
+here): the layers split into shards by prefix, run through ``blank_traffic.support.sweep``, give
 the verdict, minimal counterexample and instance count of the in-process search."""
 
 from __future__ import annotations

@@ -6,9 +6,7 @@ import os
 
 import pytest
 from blank_traffic.spec import ModelError
-
-from blank_traffic import __version__
-from blank_traffic.output import (
+from blank_traffic.support.output import (
     atomic_path,
     check_writable,
     provenance,
@@ -16,8 +14,10 @@ from blank_traffic.output import (
     write_json,
     write_text,
 )
-from blank_traffic.progress import Progress
-from blank_traffic.sweep import check_scheduler, sweep
+from blank_traffic.support.progress import Progress
+from blank_traffic.support.sweep import check_scheduler, sweep
+
+from blank_traffic import __version__
 
 
 def test_write_json_replaces_whole_file(tmp_path):

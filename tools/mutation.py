@@ -85,7 +85,7 @@ def stage(target: str, where: Path, tests: list[str]) -> None:
         shutil.rmtree(pkg)
     ignore = shutil.ignore_patterns("__pycache__", "*.pyc")
     shutil.copytree(ROOT / "blank_traffic", pkg, ignore=ignore)
-    for part in ("spec", "impl", "proofs"):
+    for part in ("spec", "support", "impl", "proofs"):
         shutil.copytree(ROOT / part, pkg / part, ignore=ignore)
     if (where / "tests").exists():
         shutil.rmtree(where / "tests")

@@ -15,9 +15,9 @@ import socket
 from collections.abc import Callable, Sequence
 from typing import Any, TypeVar
 
-from blank_traffic.extras import require
-from blank_traffic.progress import Progress
 from blank_traffic.spec import ModelError
+from blank_traffic.support.extras import require
+from blank_traffic.support.progress import Progress
 
 J = TypeVar("J")
 R = TypeVar("R")

@@ -27,7 +27,7 @@ MARKERS = {
 
 
 def _pyplot() -> Any:
-    from blank_traffic.extras import require
+    from blank_traffic.support.extras import require
 
     matplotlib = require("matplotlib", "pictures")
     matplotlib.use("Agg")
@@ -37,7 +37,7 @@ def _pyplot() -> Any:
 
 
 def _save(fig: Any, path: str) -> None:
-    from blank_traffic.output import atomic_path
+    from blank_traffic.support.output import atomic_path
 
     suffix = Path(path).suffix.lower().lstrip(".")
     if suffix not in FORMATS:
