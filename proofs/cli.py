@@ -296,6 +296,12 @@ def write_manifest(timeout: float, search_only: bool = False) -> int:
     ``search_only`` the symbolic entries are kept as recorded and only the search reruns."""
     from blank_traffic.search import manifest
 
+    if not (manifest.MANIFEST.parent.parent / "pyproject.toml").is_file():
+        raise ModelError(
+            "--write-manifest rewrites the repository's proofs/manifest.json: run it in a "
+            "clone of blank-traffic installed with pip install -e ., not from an installed "
+            f"package ({manifest.MANIFEST.parent})"
+        )
     if search_only:
         entries = [e for e in manifest.load()["entries"] if e["engine"] == "symbolic"]
     else:
