@@ -118,11 +118,12 @@ def grid(check_id: str) -> Callable[[Budget], Outcome]:
 
     def run(budget: Budget) -> Outcome:
         committed = automata.CERTIFICATES
-        automata.CERTIFICATES = Path(tempfile.mkdtemp(prefix="bt-cert-"))
-        try:
-            return BY_ID[check_id].run(budget)
-        finally:
-            automata.CERTIFICATES = committed
+        with tempfile.TemporaryDirectory(prefix="bt-cert-") as fresh:
+            automata.CERTIFICATES = Path(fresh)
+            try:
+                return BY_ID[check_id].run(budget)
+            finally:
+                automata.CERTIFICATES = committed
 
     return run
 
