@@ -1,19 +1,27 @@
-"""``make bench`` (bench/run.py calls ``main``), the exhaustive engine (issue 8, section 4):
-Theorem 2.1, printed and corrected, over every line jam of at most N sites at a = 1/2,
-v = 1, all grid velocities.
+"""``make bench`` (bench/run.py calls ``main``), the exhaustive engine (issue 8, section 4;
+issue 19, section 3): Theorem 2.1, printed and corrected, over every line jam of at most N
+sites at a = 1/2, v = 1, all grid velocities.
 
-(s1) the engine (``search.exhaustive`` on the batch kernels, both cores): instances/s,
-     wall and CPU seconds for N = 14 (12 with --quick), the printed theorem as a census
-     (every failure counted, no stop at the first);
+(s1) the engine (``search.exhaustive``, both cores) on its shared-suffix path
+     (``search.suffix``, the default) and on the fused kernel it replaced (``SUFFIX``
+     off), in the same run: instances, wall and CPU seconds for N = 14 (12 with --quick),
+     the printed theorem as a census (every failure counted, no stop at the first); the
+     ratio of their instance rates (instances per CPU second);
 (s2) the same enumeration through the spec alone (``claim.holds`` per instance) on a
-     smaller N, instances/s, and the ratio engine / spec (target >= 100x);
-(s3) what bounds the engine: particle updates of the life-time kernel per instance and
-     per second, against the compiled ``impl.Ring`` step on a long line of particles;
-(s4) with --full (python bench/exhaustive.py --full): N = 16 at a = 1/2 and N = 12 at
-     a = 1/3 (target < 10 minutes each).
+     smaller N, instances per CPU second, and the ratios suffix / spec and fused / spec
+     (target >= 100x);
+(s3) what bounds the engines: particle updates of the fused kernel's life-time loop per
+     instance and per second, against the compiled ``impl.Ring`` step on a long line of
+     particles; the walk's cost per prefix walked (one new particle simulated against
+     its neighbour's trajectory) and per instance, against the fused kernel's cost of
+     simulating one particle as many steps (target: within 2x);
+(s4) with --full (python bench/exhaustive.py --full): the suffix path at N = 16 and 18,
+     a = 1/2 (targets <= 120 CPU seconds and < 10 minutes of wall time), N = 12 at
+     a = 1/3, and the fused kernel at N = 16, a = 1/2 (the figure before).
 
 Nothing here asserts a time; the targets are printed beside the measured figures.  The
-machine is shared: CPU seconds are printed beside wall seconds.
+machine is shared: CPU seconds are printed beside wall seconds, and the ratios use CPU
+seconds.
 """
 
 from __future__ import annotations
@@ -28,6 +36,7 @@ import numpy as np
 from blank_traffic.search import enumerate as en
 from blank_traffic.search import exhaustive as ex
 from blank_traffic.search import kernels, registry
+from blank_traffic.search import suffix as sx
 from blank_traffic.search.claims import Claim, Domain
 
 #: Theorem 2.1 printed and corrected, by the spec (the registry's predicates)
@@ -59,16 +68,23 @@ CLAIMS = {
 }
 
 
-def timed(claim: Claim, sites: int, a: str) -> tuple[ex.Result, float, float]:
-    """(result, wall seconds, CPU seconds of this process, all threads)."""
-    wall, cpu = time.perf_counter(), time.process_time()
-    result = ex.search(claim, sites, [a], [1], census=True)
-    return result, time.perf_counter() - wall, time.process_time() - cpu
+def timed(claim: Claim, sites: int, a: str, suffix: bool = True) -> tuple[ex.Result, float, float]:
+    """(result, wall seconds, CPU seconds of this process, all threads), on the suffix
+    path or (``suffix`` False) the fused kernel."""
+    saved = ex.SUFFIX
+    ex.SUFFIX = suffix
+    try:
+        wall, cpu = time.perf_counter(), time.process_time()
+        result = ex.search(claim, sites, [a], [1], census=True)
+        return result, time.perf_counter() - wall, time.process_time() - cpu
+    finally:
+        ex.SUFFIX = saved
 
 
-def bound(sites: int) -> list[str]:
+def bound(sites: int) -> tuple[list[str], float, float]:
     """(s3): the work of the life-time kernel on the largest layer, and the step rate of
-    the compiled ring kernel on a long line (the same min/add/shift per particle)."""
+    the compiled ring kernel on a long line (the same min/add/shift per particle); also
+    the kernel's seconds per particle update and its life-time steps per instance."""
     import blank_traffic.impl as impl
 
     grid = en.make_grid(Fraction(1, 2), Fraction(1), 2)
@@ -95,12 +111,47 @@ def bound(sites: int) -> list[str]:
     ring.copy().run(20)
     ring_rate = 20 * n / (time.perf_counter() - begin)
     per = len(rows)
-    return [
+    lines = [
         f"(s3)  {sites} sites: {steps / per:.1f} steps and {updates / per:.1f} particle "
         f"updates per instance; kernel {updates / took:.3e} updates/s "
         f"({per / took:.3e} instances/s, both cores, chunk of {len(windows)} windows)",
         f"      impl.Ring step on 10^6 particles (one core): {ring_rate:.3e} updates/s; "
         f"kernel / ring-step rate {updates / took / ring_rate:.2f}",
+    ]
+    return lines, took / updates, steps / per
+
+
+def walk_cost(sites: int, per_update: float) -> list[str]:
+    """(s3), the suffix path: the prefixes of ``sites`` sites at a = 1/2 walked on both
+    cores without pruning (every node below the roots walked: each prefix of at most
+    ``sites`` sites, one new particle each), per node and per instance of the layer,
+    against the fused kernel's cost (``per_update`` seconds per particle update, both
+    cores) of simulating one particle for as many steps as the walk simulates per node;
+    and the walk as the engine runs it (pruned)."""
+    grid = en.make_grid(Fraction(1, 2), Fraction(1), 2)
+    nodes, steps = sx.walk_work(grid, sites)
+    sx.prefix_stats(grid, "corrected", 4)  # load the compiled kernels
+    took = {}
+    for prune in (False, True):
+        start = time.perf_counter()
+        sx.prefix_stats(grid, "corrected", sites, prune=prune)
+        took[prune] = time.perf_counter() - start
+    instances = sum(
+        sx.prefixes(grid, ell) * sx.completions(grid, sites - ell) for ell in range(1, sites + 1)
+    )
+    per_node = took[False] / nodes
+    particle = per_update * steps / nodes
+    return [
+        f"(s3)  suffix walk, prefixes of {sites} sites, unpruned: {nodes} nodes, "
+        f"{steps / nodes:.1f} steps of the new particle simulated per node; "
+        f"{per_node * 1e9:.1f} ns per node, both cores ({took[True] * 1e9 / nodes:.1f} ns "
+        "pruned, as the engine runs)",
+        f"      the fused kernel simulating one particle {steps / nodes:.1f} steps: "
+        f"{particle * 1e9:.1f} ns; walk per node / kernel per particle "
+        f"{per_node / particle:.2f}   (target <= 2)",
+        f"      per instance of the {sites}-site layer (prefix x completion, {instances} "
+        f"instances; earlier layers' prefixes remembered): {took[True] / instances * 1e9:.2f} "
+        f"ns, {took[True] / instances / particle:.3f} x the kernel's one particle",
     ]
 
 
@@ -122,32 +173,43 @@ def main() -> list[str]:
     load = ", ".join(f"{x:.1f}" for x in os.getloadavg())
     lines = Lines()
     lines.append(f"search: numba threads {kernels_threads()}, load average {load} (2 cores)")
-    ex.search(CLAIMS["corrected"], 4, ["1/2"], [1])  # load the compiled kernels
-    rates = {}
+    for suffix in (True, False):  # load the compiled kernels of both paths
+        timed(CLAIMS["corrected"], 4, "1/2", suffix)
+    rates: dict[tuple[str, str], float] = {}
     for name, claim in CLAIMS.items():
-        result, wall, cpu = timed(claim, sites, "1/2")
-        rates[name] = result.instances / wall
+        for path in ("suffix", "fused"):
+            result, wall, cpu = timed(claim, sites, "1/2", path == "suffix")
+            rates[name, path] = result.instances / cpu
+            lines.append(
+                f"(s1)  Theorem 2.1 {name:9} {path:6} <= {sites} sites, a = 1/2: "
+                f"{result.instances} instances in {wall:.1f} s wall ({cpu:.1f} s CPU), "
+                f"{rates[name, path]:.3e} instances per CPU s; verdict {result.verdict}"
+            )
         lines.append(
-            f"(s1)  Theorem 2.1 {name:9} <= {sites} sites, a = 1/2: {result.instances} "
-            f"instances in {wall:.1f} s wall ({cpu:.1f} s CPU), {rates[name]:.3e} "
-            f"instances/s; verdict {result.verdict}   (target < 60 s at 14 sites)"
+            f"      suffix / fused {rates[name, 'suffix'] / rates[name, 'fused']:.1f}x "
+            "(instances per CPU second)"
         )
         slow = dataclasses.replace(claim, batch=None)
         result, wall, cpu = timed(slow, spec_sites, "1/2")
+        spec_rate = result.instances / cpu
         lines.append(
             f"(s2)  spec path   {name:9} <= {spec_sites} sites: {result.instances} instances "
-            f"in {wall:.1f} s, {result.instances / wall:.3e} instances/s; engine / spec "
-            f"{rates[name] / (result.instances / wall):.0f}x   (target >= 100x)"
+            f"in {cpu:.1f} s CPU, {spec_rate:.3e} instances per CPU s; suffix / spec "
+            f"{rates[name, 'suffix'] / spec_rate:.0f}x, fused / spec "
+            f"{rates[name, 'fused'] / spec_rate:.0f}x   (target >= 100x)"
         )
-    for line in bound(sites):
+    found, per_update, _ = bound(sites)
+    for line in [*found, *walk_cost(sites, per_update)]:
         lines.append(line)
     if full:
-        for a, most in (("1/2", 16), ("1/3", 12)):
-            result, wall, cpu = timed(CLAIMS["corrected"], most, a)
+        runs = (("1/2", 16, True), ("1/2", 18, True), ("1/3", 12, True), ("1/2", 16, False))
+        for a, most, suffix in runs:
+            result, wall, cpu = timed(CLAIMS["corrected"], most, a, suffix)
+            path = "suffix" if suffix else "fused"
             lines.append(
-                f"(s4)  corrected <= {most} sites, a = {a}: {result.instances} instances in "
-                f"{wall:.1f} s wall ({cpu:.1f} s CPU), verdict {result.verdict}  "
-                "(target < 600 s)"
+                f"(s4)  corrected {path:6} <= {most} sites, a = {a}: {result.instances} "
+                f"instances in {wall:.1f} s wall ({cpu:.1f} s CPU), verdict {result.verdict}  "
+                "(targets: suffix <= 120 s CPU at 16, < 600 s wall at 18)"
             )
     return lines
 

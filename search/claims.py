@@ -149,3 +149,5 @@ class Result:
     #: "counterexample"}; None when the claim has no variant).
     nonvacuous: int | None = None
     sensitivity: dict[str, Any] | None = None
+    #: Why neither was computed (``search.sensitivity.ANNOTATE_MAX``); None when they were.
+    unannotated: str | None = None

@@ -93,7 +93,11 @@ def result_json(result: Result, claim: Claim) -> dict[str, Any]:
         "seconds": result.seconds,
         "counterexample": instance_json(result.counterexample, claim),
         **(
-            {"nonvacuous": result.nonvacuous, "sensitivity": result.sensitivity}
+            {
+                "nonvacuous": result.nonvacuous,
+                "sensitivity": result.sensitivity,
+                **({"unannotated": result.unannotated} if result.unannotated else {}),
+            }
             if result.engine == "exhaustive"
             else {}
         ),
@@ -117,7 +121,9 @@ def report(result: Result, claim: Claim) -> list[str]:
         lines.append(f"replay   {replay_command(result.counterexample, reading_of(claim))}")
     if result.nonvacuous is not None:
         lines.append(f"nonvacuous  {result.nonvacuous} of the instances are real tests")
-    if result.engine == "exhaustive" and result.verdict != "unknown":
+    if result.unannotated is not None:
+        lines += wrap.wrap(f"nonvacuous and sensitivity  {result.unannotated}")
+    elif result.engine == "exhaustive" and result.verdict != "unknown":
         s = result.sensitivity
         shown = (
             "absent (the claim declares no variant)"
@@ -284,7 +290,8 @@ def register(parser: argparse.ArgumentParser) -> None:
         type=count("--max-work"),
         metavar="N",
         help="refuse, before it starts, a search estimated at more than N site-steps (each "
-        "instance of L sites counted as L (L + ceil(v/a)); default 10^10)",
+        "instance of L sites counted as L (L + ceil(v/a)), a prefix walked by shared "
+        "suffixes as L + ceil(v/a); default 10^10)",
     )
     parser.add_argument(
         "--examples",

@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Any
 
 from .claims import Claim
+from .sensitivity import ANNOTATE_MAX
 
 CLAIMS_MD = Path(__file__).resolve().parent.parent / "docs" / "CLAIMS.md"
 
@@ -35,7 +36,10 @@ life-time (the paper's definition, decided from the jams, never from V; module d
 SENSITIVITY_HEADER = [
     "## Checks that can fail",
     "",
-    "Every exhaustive result reports `nonvacuous`, the number of instances examined where the "
+    f"Every exhaustive result of at most {ANNOTATE_MAX} instances (every quick-tier entry; "
+    "larger ones say that neither was computed, as the spec evaluates each instance again) "
+    "reports "
+    "`nonvacuous`, the number of instances examined where the "
     "claim's hypothesis holds and its conclusion is not already implied by the way the "
     "instance was built, and its sensitivity variant: the statement perturbed in a documented "
     "way (an off-by-one in a bound, a strict inequality made loose, one case dropped, the "

@@ -436,7 +436,7 @@ def run(
         raise ModelError(f"--max-sites must be a whole number >= 1, got {sites!r}")
     check_options(budget, examples, seed)
     if engine != "symbolic":
-        check_search_work(claim, engine, sites, avals, vvals, examples, max_work)
+        check_search_work(claim, engine, sites, avals, vvals, examples, max_work, scheduler)
     limit = Budget(budget)
     Seen.reset()
     try:
@@ -494,13 +494,16 @@ def search_work(
     vvals: tuple[Fraction, ...],
     examples: int,
     stop: int,
+    scheduler: str | None = None,
 ) -> int:
     """The estimate of a search in site-steps: every configuration of the domain, each of
     L sites counted as L (L + ceil(v/a)) site-steps (an orbit through a lap and the
     acceleration of a particle from rest to v; a jam claim evaluates at least one instance
     per configuration), summed until it passes ``stop``; the random engine's examples as
     configurations of the largest size.  Listed instances (constructions, signed
-    configurations) are few by construction: 0."""
+    configurations) are few by construction: 0.  A layer run by shared suffixes
+    (``exhaustive.by_suffix``) walks each prefix of its length once, simulating one new
+    particle: L + ceil(v/a) site-steps per prefix."""
     from . import enumerate as en
 
     dom = claim.domain
@@ -512,13 +515,22 @@ def search_work(
 
     if engine == "random":
         return max(examples * cost(sites, a, v) for a in avals for v in vvals)
+    from . import exhaustive
+
+    fast = exhaustive.uses_fast_path(claim)
     total = 0
     for size in range(1, sites + 1):
         for boundary in dom.boundaries:
             for a in avals:
                 for v in vvals:
                     grid = en.make_grid(a, v, en.grid_q(a, vvals))
-                    total += en.layer(boundary, size, grid).count * cost(size, a, v)
+                    lay = en.layer(boundary, size, grid)
+                    if exhaustive.by_suffix(claim, lay, fast, scheduler):
+                        from .suffix import prefixes
+
+                        total += prefixes(grid, size) * (size + -(-v // a))
+                    else:
+                        total += lay.count * cost(size, a, v)
                     if total > stop:
                         return total
     return total
@@ -532,6 +544,7 @@ def check_search_work(
     vvals: tuple[Fraction, ...],
     examples: int,
     max_work: int | None,
+    scheduler: str | None = None,
 ) -> None:
     """Refuse, before it starts, a search estimated at more than ``max_work`` (default
     ``MAX_WORK``) site-steps."""
@@ -539,12 +552,13 @@ def check_search_work(
     from blank_traffic.spec.params import whole
 
     limit = MAX_WORK if max_work is None else whole(max_work, "--max-work", least=1)
-    need = search_work(claim, engine, sites, avals, vvals, examples, limit)
+    need = search_work(claim, engine, sites, avals, vvals, examples, limit, scheduler)
     if need > limit:
         raise ModelError(
             f"search {claim.id} --engine {engine} up to {sites} sites is estimated at "
             f"{'over ' if engine == 'exhaustive' else ''}{count_text(need)} site-steps "
-            f"(each instance of L sites counted as L (L + ceil(v/a))), more than --max-work "
+            f"(each instance of L sites counted as L (L + ceil(v/a)), a prefix walked by "
+            f"shared suffixes as L + ceil(v/a)), more than --max-work "
             f"{count_text(limit)}; ask for less (--max-sites, --a, --v), or pass a larger "
             "--max-work"
         )

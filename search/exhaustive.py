@@ -46,6 +46,10 @@ SPEC_CHUNK = 1 << 10
 FUSED = True
 #: A layer of more strings than this is split into shards by prefix for a scheduler.
 SHARD = 1 << 16
+#: With ``FUSED``, run Theorem 2.1's line layers (v = 1) in process by shared suffixes
+#: (``search.suffix``: each prefix x[0, m] walked once, times its right completions) instead
+#: of the fused kernel; the same instances, failures and least counterexample (by test).
+SUFFIX = True
 
 
 # --- the fast-path protocol ------------------------------------------------------------------
@@ -284,6 +288,8 @@ class Progressing:
     instances: int = 0
     deadline: float | None = None
     started: float = field(default_factory=time.perf_counter)
+    #: What a layer leaves for the next (``search.suffix``: its prefixes' tallies).
+    memo: dict[Any, Any] = field(default_factory=dict)
 
     def out_of_time(self) -> bool:
         return self.deadline is not None and time.perf_counter() > self.deadline
@@ -414,11 +420,25 @@ def search(
     return finish(claim, sites, a_s, v_s, state, least, complete=True)
 
 
+def by_suffix(claim: Claim, lay: en.Layer, fast: bool, address: str | None) -> bool:
+    """Whether the layer runs by shared suffixes (``search.suffix``): in process, on the
+    fast path, for Theorem 2.1's line layers with v = 1."""
+    if address is not None or not (fast and FUSED and SUFFIX):
+        return False
+    from . import suffix
+
+    return suffix.applies(claim, lay)
+
+
 def run_layer(
     claim: Claim, lay: en.Layer, fast: bool, address: str | None, state: Progressing
 ) -> Tally:
     """One layer, in-process chunk by chunk (the budget checked between chunks) or on the
     cluster in shards by prefix."""
+    if by_suffix(claim, lay, fast, address):
+        from . import suffix
+
+        return suffix.run_layer(claim, lay, state)
     tally = Tally()
     if address is not None:
         results = sweep(run_shard, layer_shards(claim, lay, fast, True), address, "search")

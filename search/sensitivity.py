@@ -27,6 +27,10 @@ from .claims import Claim, Result
 
 #: The verdict every sensitivity variant must meet.
 KILLED = "counterexample"
+#: The most instances a result may have for both to be computed: the spec evaluates every
+#: one of them again (a few thousand per second), so a larger domain (the fast path's, say
+#: Theorem 2.1 at 16 sites) would take the search's seconds to days.  A count, not a time.
+ANNOTATE_MAX = 10**5
 
 
 def listed(claim: Claim) -> bool:
@@ -118,9 +122,18 @@ def annotate(
 ) -> Result:
     """``result`` (exhaustive, from ``engines.run`` with these arguments) with ``nonvacuous``
     and ``sensitivity`` filled in; other engines' results, and results out of time, as
-    they are."""
+    they are; a result of more than ``ANNOTATE_MAX`` instances with ``unannotated`` saying
+    why neither was computed."""
     if result.engine != "exhaustive" or result.verdict == "unknown":
         return result
+    if result.instances > ANNOTATE_MAX:
+        return replace(
+            result,
+            unannotated=(
+                f"not computed: {result.instances} instances, more than the {ANNOTATE_MAX} "
+                "the spec evaluates again for them; ask for fewer sites to see both"
+            ),
+        )
     from .engines import parameters
 
     a_s, v_s = parameters(claim, a_values, v_values)

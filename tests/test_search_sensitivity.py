@@ -239,6 +239,29 @@ def test_annotate_reports_both_and_user_claims_have_no_variant() -> None:
     assert sensitivity.entry_problems([{"claim": "me", "engine": "exhaustive"}]) == []
 
 
+def test_a_domain_beyond_the_limit_says_neither_was_computed(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    """The spec evaluates every instance again for nonvacuous and the variant: a result of
+    more than ANNOTATE_MAX instances (thm-2.1-corrected at 16 sites: 6.5 x 10^8, days on the
+    spec) says so instead of running for days; at the limit both are computed."""
+    claim = BY_ID["mass-conservation:sharp"]
+    found = run(claim, "exhaustive", max_sites=3)
+    monkeypatch.setattr(sensitivity, "ANNOTATE_MAX", found.instances)
+    at = sensitivity.annotate(claim, found, 3)
+    assert at.unannotated is None and at.nonvacuous is not None and at.sensitivity is not None
+    monkeypatch.setattr(sensitivity, "ANNOTATE_MAX", found.instances - 1)
+    over = sensitivity.annotate(claim, found, 3)
+    assert over.nonvacuous is None and over.sensitivity is None
+    assert over.unannotated is not None and f"{found.instances} instances" in over.unannotated
+    out = tmp_path / "r.json"
+    args = ["search", claim.id, "--engine", "exhaustive", "--max-sites", "3", "--json", str(out)]
+    assert main(args) == 0
+    printed = capsys.readouterr().out
+    assert "nonvacuous and sensitivity  not computed" in printed and "sensitivity  " in printed
+    assert "not computed" in json.loads(out.read_text())["result"]["unannotated"]
+
+
 def test_a_vacuous_claim_or_a_surviving_variant_fails_the_check() -> None:
     base = BY_ID["mass-conservation:sharp"]
     never = Claim(
