@@ -52,13 +52,14 @@ dist: install
 wheel-check: dist
 	PYTHON=$(PYTHON) .ci/wheel-check.sh
 
-# The formal checks (one process, one core) beside lint, the search's quick tier and the
-# wheel check (one after the other on the other core); then both test tiers on 2 workers.
+# The formal checks, lint, the search's quick tier and the wheel check.
 checks: lint proofs search-quick wheel-check
 
+# Everything at once, three jobs on the two cores (the formal checks in one process, both
+# test tiers on 2 workers, then lint, the quick tier and the wheel check), so that neither
+# core waits; every verdict and count compared is independent of the load.
 verify: install
-	$(MAKE) --no-print-directory -j2 --output-sync=target checks
-	$(MAKE) --no-print-directory test-all
+	$(MAKE) --no-print-directory -j3 --output-sync=target proofs test-all lint search-quick wheel-check
 
 bench: install
 	$(BIN)/python bench/run.py

@@ -180,7 +180,7 @@ HEADLINE = ("1/2", 1000, (1, 2, 3))
 def finite_diagram(a: Fraction, v: int, length: int) -> list[list[str]]:
     """Every (rho, V) of the finite-L fundamental diagram (ring-fd for v = 1, ring-atlas
     for v > 1: conjectures checked on small rings, docs/RING-LAWS.md), as "p/q" pairs."""
-    from blank_traffic.search.ring_laws import atlas_ring, fd_ring
+    from .laws import atlas_ring, fd_ring
 
     out: list[list[str]] = []
     for m in range(1, length + 1):

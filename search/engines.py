@@ -226,10 +226,9 @@ def random_instances(
     claim: Claim, max_sites: int, avals: tuple[Fraction, ...], vvals: tuple[Fraction, ...]
 ) -> Any:
     """The Hypothesis strategy of the claim's instances."""
+    from blank_traffic.support.strategies import admissible_configs
     from hypothesis import assume
     from hypothesis import strategies as st
-
-    from blank_traffic.strategies import admissible_configs
 
     dom = claim.domain
     listed_by: dict[tuple[Fraction, Fraction], list[Instance]] = {}

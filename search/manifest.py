@@ -101,7 +101,7 @@ def _seed() -> int:
 
 
 def symbolic_entry(claim_id: str, record: dict[str, Any]) -> Entry:
-    """A manifest entry of one proofs check (its record from proofs.cli.run_check)."""
+    """A manifest entry of one proofs check (its record from proofs.run.run_check)."""
     from blank_traffic.proofs.checks import BY_ID
 
     check = BY_ID[record["id"]]

@@ -134,9 +134,8 @@ def test_an_error_while_writing_keeps_the_old_file(
 def test_prove_json_is_written_atomically(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """``prove --json``: an error while the report is serialized leaves the old report."""
     pytest.importorskip("z3")
-    from blank_traffic.proofs import cli as prove_cli
-
     from blank_traffic.cli import main
+    from blank_traffic.cli import prove as prove_cli
 
     target = tmp_path / "report.json"
     target.write_text(OLD)

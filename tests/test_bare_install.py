@@ -19,7 +19,7 @@ SPEC_ONLY = (
     "blank_traffic.search.exhaustive",
     "blank_traffic.search.enumerate",
     "blank_traffic.examples",
-    "blank_traffic.proofs.cli",
+    "blank_traffic.cli.prove",
 )
 
 

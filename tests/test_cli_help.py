@@ -83,7 +83,7 @@ def test_the_top_level_examples_run(capsys: pytest.CaptureFixture[str]) -> None:
     for command in commands:
         argv = command.split()
         if argv[0] == "prove":
-            from blank_traffic.proofs.cli import load_manifest
+            from blank_traffic.cli.prove import load_manifest
 
             assert all(i in load_manifest() for i in argv[1:] if not i.startswith("-"))
             continue
@@ -135,3 +135,21 @@ def test_the_command_line_imports_no_heavy_module() -> None:
     )
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert done.stdout.strip() == "[]"
+
+
+def test_a_command_loads_only_its_own_subcommand() -> None:
+    """simulate loads none of the other subcommands' modules nor their layers (issue 16;
+    with every subcommand's module imported up front it entered 28 project files, now 15)."""
+    import subprocess
+    import sys
+
+    code = (
+        "import io, contextlib, sys, blank_traffic.cli as c\n"
+        "with contextlib.redirect_stdout(io.StringIO()):\n"
+        "    assert c.main(['simulate', '01..1.', '--a', '1/2']) == 0\n"
+        "print(sorted(m for m in sys.modules if m.startswith('blank_traffic.')"
+        " and m.split('.')[1] in ('cli', 'search', 'proofs', 'experiments', 'reference', 'impl')))"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert done.stdout.strip() == "['blank_traffic.cli']"
+    assert main(["fd", "--help"]) == 0  # the others still parse when named

@@ -139,7 +139,7 @@ def test_from_with_run_parameters_or_a_copy(
 
 
 def test_fd_default_densities_fit_the_length(capsys: pytest.CaptureFixture[str]) -> None:
-    from blank_traffic.experiments.cli import default_densities
+    from blank_traffic.cli.experiments import default_densities
 
     fit = default_densities(20)
     assert Fraction(1, 50) not in fit and Fraction(1, 20) not in fit  # 0.4, 1.0 particles
@@ -194,8 +194,6 @@ def test_a_dead_scheduler_is_refused_at_once(capsys: pytest.CaptureFixture[str])
 def test_report_is_a_subcommand_with_one_line_errors(
     outputs: dict[str, Path], tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    from blank_traffic.experiments.report import main as report_main
-
     code, out, _ = run(["report", "loops", str(outputs["hysteresis"])], capsys)
     assert code == 0 and out.startswith("| a | L | protocol |") and "| random | 2 |" in out
     for argv, message in (
@@ -208,8 +206,6 @@ def test_report_is_a_subcommand_with_one_line_errors(
         code, out, err = run(argv, capsys)
         assert code == 2 and err.count("\n") == 1 and message in err, (argv, err)
         assert out == ""  # the usage no longer goes to stdout
-    assert report_main(["loops", str(tmp_path / "none.json")]) == 2  # the module form
-    assert "no such file" in capsys.readouterr().err
 
 
 def test_constructions_at_their_boundary() -> None:

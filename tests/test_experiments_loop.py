@@ -78,7 +78,7 @@ def test_maximal_follows_the_upper_branch_as_far_as_any_rule_can(a: str, v: str,
     from math import ceil
 
     from blank_traffic.experiments.hysteresis import loop
-    from blank_traffic.search.ring_laws import atlas_ring, fd_ring, return_count
+    from blank_traffic.experiments.laws import atlas_ring, fd_ring, return_count
 
     record = loop((a, v, length, "maximal", 0))
     vmax, acc = int(v), Fraction(a)
@@ -102,7 +102,7 @@ def test_gentle_downward_transients_follow_the_ring_law() -> None:
     from math import ceil
 
     from blank_traffic.experiments.hysteresis import loop
-    from blank_traffic.search.ring_laws import return_count
+    from blank_traffic.experiments.laws import return_count
 
     for a in (Fraction(1, 2), Fraction(1, 4)):
         w = ceil(1 / a)
@@ -123,7 +123,7 @@ def test_the_headline_loops_meet_the_ring_laws() -> None:
     import json
     from pathlib import Path
 
-    from blank_traffic.search.ring_laws import ramp, return_count
+    from blank_traffic.experiments.laws import ramp, return_count
 
     path = Path(__file__).resolve().parent.parent / "docs/hysteresis/maximal-a1_2-L1000.json"
     data = json.loads(path.read_text())

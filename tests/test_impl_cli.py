@@ -6,10 +6,10 @@ import io
 from fractions import Fraction
 
 import pytest
-from blank_traffic.impl.cli import chunk_size, random_state, run_chunks
 
 from blank_traffic import spec
 from blank_traffic.cli import main
+from blank_traffic.cli.simulate_random import chunk_size, random_state, run_chunks
 
 
 def test_random_states_are_admissible_and_seeded() -> None:

@@ -1,6 +1,8 @@
-"""Import rules over every source file (imports inside functions counted, issue 16): library
-code never imports a command-line module, no module reaches into another package's private
-names, and the spec imports only the standard library and itself."""
+"""Import rules over every source file (imports inside functions counted, issue 16): every
+import points down the layers (``LAYERS``), so no folder imports another that imports it back;
+library code never imports a command-line module; no module reaches into another package's
+private names; the floors import only what lies below them; the spec imports only the
+standard library and itself."""
 
 from __future__ import annotations
 
@@ -22,23 +24,36 @@ PACKAGES = {
     "reference": "blank_traffic.reference",
     "experiments": "blank_traffic.experiments",
 }
-#: Modules that are the command line (they may import each other); experiments.report's
-#: main() is ``python -m blank_traffic.experiments.report``, the ``report`` subcommand.
-CLI = {"blank_traffic.cli", "blank_traffic.__main__", "blank_traffic.experiments.report"}
+#: The layers from the ground up: a module may import its own layer and those before it,
+#: never one after it (``blank_traffic`` is the face: the command line, examples, diagram and
+#: the public re-export of the strategies; its root ``__init__`` holds only ``__version__``,
+#: and every package's parent, so importing it is no edge).
+LAYERS = (
+    "spec",
+    "support",
+    "impl",
+    "proofs",
+    "experiments",
+    "search",
+    "reference",
+    "blank_traffic",
+)
 
 
 def sources() -> list[tuple[str, Path]]:
     out = []
     for folder, package in PACKAGES.items():
-        for path in sorted((ROOT / folder).glob("*.py")):
-            name = package if path.stem == "__init__" else f"{package}.{path.stem}"
+        paths = sorted((ROOT / folder).glob("*.py")) + sorted((ROOT / folder).glob("*/*.py"))
+        for path in paths:
+            inner = package if path.parent == ROOT / folder else f"{package}.{path.parent.name}"
+            name = inner if path.stem == "__init__" else f"{inner}.{path.stem}"
             out.append((name, path))
     return out
 
 
 def imports(module: str, path: Path) -> list[tuple[str, list[str], int]]:
     """(imported module, names taken from it, line) for every import in the file."""
-    package = module if path.stem == "__init__" else module.rsplit(".", 1)[0]
+    package = module if path.stem == "__init__" else module.rsplit(".", 1)[0]  # of ``from .``
     found = []
     for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
         if isinstance(node, ast.Import):
@@ -57,7 +72,18 @@ def imports(module: str, path: Path) -> list[tuple[str, list[str], int]]:
 
 
 def is_cli(module: str) -> bool:
-    return module in CLI or module.endswith(".cli")
+    """The command line: the package blank_traffic.cli and ``python -m blank_traffic``."""
+    return module in ("blank_traffic.cli", "blank_traffic.__main__") or module.startswith(
+        "blank_traffic.cli."
+    )
+
+
+def layer_of(module: str) -> str | None:
+    """The source folder of a blank_traffic module (None: the root package, or not ours)."""
+    if module == "blank_traffic" or not module.startswith("blank_traffic."):
+        return None
+    second = module.split(".")[1]
+    return next((f for f, p in PACKAGES.items() if p == f"blank_traffic.{second}"), "blank_traffic")
 
 
 def top(module: str) -> str:
@@ -75,8 +101,20 @@ def shown(path: Path) -> Path:
 
 def test_the_rules_see_every_layer() -> None:
     names = {name for name, _ in SOURCES}
-    assert {"blank_traffic.spec", "blank_traffic.search.cli", "blank_traffic.proofs.run"} <= names
+    assert {"blank_traffic.spec", "blank_traffic.cli.search", "blank_traffic.proofs.run"} <= names
+    assert set(LAYERS) == set(PACKAGES)
     assert len(SOURCES) > 60
+
+
+@pytest.mark.parametrize(("module", "path"), SOURCES, ids=[n for n, _ in SOURCES])
+def test_every_import_points_down(module: str, path: Path) -> None:
+    here = layer_of(module) or "blank_traffic"  # the root package counts as the face
+    bad = []
+    for target, _, line in imports(module, path):
+        there = layer_of(target)
+        if there is not None and LAYERS.index(there) > LAYERS.index(here):
+            bad.append((target, line))
+    assert not bad, f"{shown(path)} ({here}) imports a layer above it: {bad}"
 
 
 @pytest.mark.parametrize(("module", "path"), SOURCES, ids=[n for n, _ in SOURCES])
@@ -107,6 +145,7 @@ FLOORS = {
     "blank_traffic.support": {
         "blank_traffic",  # its __init__: __version__ only
         "blank_traffic.spec",
+        "hypothesis",  # strategies (the test extra), public as blank_traffic.strategies
         "numpy",
         "matplotlib",
         "dask",
@@ -139,15 +178,24 @@ def test_the_spec_imports_only_the_standard_library_and_itself() -> None:
 
 
 def test_the_rules_can_fail(tmp_path: Path) -> None:
-    """A library file that imports a command line and a private engine module is caught."""
+    """A library file that imports a command line, a private engine module and a layer above
+    its own (inside a function) is caught; so is the edge that closed the cycle before."""
     bad = tmp_path / "engines.py"
     bad.write_text(
-        "def f():\n    from .cli import describe\n    from blank_traffic.impl import _numpy\n"
+        "def f():\n    from blank_traffic.cli.search import describe\n"
+        "    from blank_traffic.impl import _numpy\n"
+        "    from blank_traffic.reference import trace\n"
     )
     found = imports("blank_traffic.search.engines", bad)
-    assert ("blank_traffic.search.cli", ["describe"], 2) in found
+    assert ("blank_traffic.cli.search", ["describe"], 2) in found
     assert ("blank_traffic.impl", ["_numpy"], 3) in found
     with pytest.raises(AssertionError, match="command-line module"):
         test_library_code_never_imports_the_command_line("blank_traffic.search.engines", bad)
     with pytest.raises(AssertionError, match="private names"):
         test_no_private_names_across_packages("blank_traffic.search.engines", bad)
+    with pytest.raises(AssertionError, match="a layer above it"):
+        test_every_import_points_down("blank_traffic.search.engines", bad)
+    old = tmp_path / "figures.py"
+    old.write_text("def f():\n    from blank_traffic.search.ring_laws import fd_ring\n")
+    with pytest.raises(AssertionError, match="a layer above it"):
+        test_every_import_points_down("blank_traffic.experiments.figures", old)

@@ -8,6 +8,7 @@ from __future__ import annotations
 import ast
 import re
 import subprocess
+from functools import cache
 from pathlib import Path
 
 import pytest
@@ -50,8 +51,9 @@ def docstrings(path: Path) -> list[str]:
     return [doc for node in nodes if (doc := ast.get_docstring(node, clean=False))]
 
 
+@cache
 def sources() -> list[tuple[Path, str]]:
-    """(file, text) of every place a citation may stand."""
+    """(file, text) of every place a citation may stand (read once per process)."""
     out = [(p, p.read_text()) for p in FILES if p.suffix == ".md" and p.parent == ROOT]
     out += [(p, p.read_text()) for p in FILES if p.suffix == ".md" and p.parent == ROOT / "docs"]
     for p in FILES:

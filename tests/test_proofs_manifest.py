@@ -7,10 +7,10 @@ from pathlib import Path
 
 import pytest
 from blank_traffic.proofs.checks import CHECKS
-from blank_traffic.proofs.cli import load_manifest, manifest_mismatches
 from blank_traffic.proofs.verdicts import VERDICTS
 
 from blank_traffic.cli import main
+from blank_traffic.cli.prove import load_manifest, manifest_mismatches
 
 FIELDS = {"id", "label", "verdict", "bound", "seconds", "queries", "counterexample"}
 

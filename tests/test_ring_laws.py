@@ -13,6 +13,7 @@ from blank_traffic import spec
 
 pytest.importorskip("numba")
 
+from blank_traffic.experiments import laws  # noqa: E402
 from blank_traffic.search import ring_laws as rl  # noqa: E402
 from blank_traffic.search.registry import BY_ID  # noqa: E402
 
@@ -61,14 +62,14 @@ def test_on_orbit_is_the_spec_s() -> None:
 
 def test_the_laws_at_known_sizes() -> None:
     half = F(1, 2)
-    assert not rl.has_lower(20, 7, half)  # E31: every ring of 20 sites, 7 particles is free
-    assert rl.has_lower(19, 7, half)  # N = 12 = w (M - 1)
-    assert rl.return_count(200, half) == 67  # not 66 = [gamma_1 L]
-    assert rl.return_count(100, half) == 33
-    assert rl.return_count(22, F(1, 4)) == 5
-    assert rl.fd_ring(7, 3, half) == {F(2, 3), F(1)}
-    assert rl.fd_ring(8, 3, half) == {F(1)}
-    assert rl.fd_ring(7, 4, half) == {F(3, 8)}
+    assert not laws.has_lower(20, 7, half)  # E31: every ring of 20 sites, 7 particles is free
+    assert laws.has_lower(19, 7, half)  # N = 12 = w (M - 1)
+    assert laws.return_count(200, half) == 67  # not 66 = [gamma_1 L]
+    assert laws.return_count(100, half) == 33
+    assert laws.return_count(22, F(1, 4)) == 5
+    assert laws.fd_ring(7, 3, half) == {F(2, 3), F(1)}
+    assert laws.fd_ring(8, 3, half) == {F(1)}
+    assert laws.fd_ring(7, 4, half) == {F(3, 8)}
     assert rl.speeds(8, half, F(1))[3] == {F(1)}
     assert rl.speeds(7, half, F(1))[3] == {F(2, 3), F(1)}
 
@@ -104,14 +105,14 @@ def test_atlas_law_and_its_variant(a: F, v: F) -> None:
 def test_atlas_families_at_known_rings() -> None:
     half = F(1, 2)
     # a = 1/3, v = 2: rho = 2/5, V = 7/6 (the ring a 1 . . .), family k = 1
-    assert F(7, 6) in rl.atlas_ring(5, 2, F(1, 3), 2)
+    assert F(7, 6) in laws.atlas_ring(5, 2, F(1, 3), 2)
     assert spec.time_average_velocity(spec.parse("a 1 . . .", F(1, 3)), F(1, 3), 2) == F(7, 6)
     # a = 1/2, v = 2: the block 0 0 0 and 6 holes has V = 1 = N/(wM) although N > w(M - 1)
-    assert rl.ramp(3, half, 2, 0) == 6
-    assert F(1) in rl.atlas_ring(9, 3, half, 2)
-    assert rl.atlas_ring(7, 2, half, 2) == {F(2)}
+    assert laws.ramp(3, half, 2, 0) == 6
+    assert F(1) in laws.atlas_ring(9, 3, half, 2)
+    assert laws.atlas_ring(7, 2, half, 2) == {F(2)}
     # v = 1 is ring-fd: D_0(M) = w (M - 1)
-    assert all(rl.ramp(m, F(1, 3), 1, 0) == 3 * (m - 1) for m in range(1, 9))
+    assert all(laws.ramp(m, F(1, 3), 1, 0) == 3 * (m - 1) for m in range(1, 9))
 
 
 def test_a_wrong_upper_bound_is_refuted() -> None:

@@ -169,7 +169,7 @@ def test_replay_needs_no_z3() -> None:
 
 MY_MODULES = [
     *sorted((ROOT / "spec").glob("*.py")),
-    *sorted(p for p in (ROOT / "impl").glob("*.py") if p.name != "cli.py"),
+    *sorted((ROOT / "impl").glob("*.py")),
     *(ROOT / "proofs" / name for name in ("lifetimes.py", "replay.py", "encode.py", "witness.py")),
 ]
 

@@ -135,7 +135,7 @@ def test_prove_quiet_prints_only_failures(capsys: pytest.CaptureFixture[str]) ->
 def test_prove_exit_status_says_whether_the_manifest_holds(
     monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    from blank_traffic.proofs import cli as prove_cli
+    from blank_traffic.cli import prove as prove_cli
 
     real = prove_cli.load_manifest()
     changed = {k: dict(v, verdict="verified-bounded") for k, v in real.items()}
@@ -155,7 +155,7 @@ def test_prove_timeout_refused(value: str, capsys: pytest.CaptureFixture[str]) -
 def test_prove_json_path_checked_before_any_check(
     monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    from blank_traffic.proofs import cli as prove_cli
+    from blank_traffic.cli import prove as prove_cli
 
     def boom(*args: object) -> None:
         raise AssertionError("a check ran before the --json path was checked")

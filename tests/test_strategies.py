@@ -27,6 +27,15 @@ def test_all_is_explicit_and_complete() -> None:
     )
 
 
+def test_the_public_module_is_the_support_floors() -> None:
+    """blank_traffic.strategies re-exports blank_traffic.support.strategies (the search's
+    random engine takes them from the floor): the same objects, every public name."""
+    from blank_traffic.support import strategies as floor
+
+    assert strategies.__all__ == floor.__all__
+    assert all(getattr(strategies, n) is getattr(floor, n) for n in floor.__all__)
+
+
 @SOME
 @given(inputs=model_inputs(boundary="ring"))
 def test_ring_inputs_are_admissible(inputs: tuple[spec.Config, Fraction, Fraction]) -> None:

@@ -9,9 +9,8 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
+from blank_traffic.experiments.work import MAX_WORK, atlas_work, check_work, ring_work
 from blank_traffic.spec import ModelError
-
-from .work import MAX_WORK, atlas_work, check_work, ring_work
 
 
 def add_outputs(parser: argparse.ArgumentParser, name: str) -> None:
@@ -137,7 +136,7 @@ def default_densities(length: int) -> list[Any]:
     """The grid 0.02:0.98:0.02 without the densities a ring of ``length`` sites cannot
     hold (rounding to no particle or to a full ring): chosen to fit L, as the user gave
     none."""
-    from .common import parse_densities, ring_count
+    from blank_traffic.experiments.common import parse_densities, ring_count
 
     fit = []
     for rho in parse_densities(DEFAULT_DENSITIES):
@@ -155,10 +154,13 @@ def default_densities(length: int) -> list[Any]:
 
 
 def cmd_fd(args: argparse.Namespace) -> int:
+    from blank_traffic.experiments.common import load, parameters, parse_densities, ring_count
+    from blank_traffic.experiments.fd import (
+        RANDOM_FAMILIES,
+        check_starts,
+        fundamental_diagram_experiment,
+    )
     from blank_traffic.support import plot
-
-    from .common import load, parameters, parse_densities, ring_count
-    from .fd import RANDOM_FAMILIES, check_starts, fundamental_diagram_experiment
 
     resolve(args, FD_DEFAULTS)
     check_outputs(args, "fd")
@@ -245,10 +247,9 @@ HYSTERESIS_DEFAULTS: dict[str, Any] = {
 
 
 def cmd_hysteresis(args: argparse.Namespace) -> int:
+    from blank_traffic.experiments.common import load, parameters
+    from blank_traffic.experiments.hysteresis import check_protocol, hysteresis_experiment
     from blank_traffic.support import plot
-
-    from .common import load, parameters
-    from .hysteresis import check_protocol, hysteresis_experiment
 
     resolve(args, HYSTERESIS_DEFAULTS)
     check_outputs(args, "hysteresis")
@@ -314,10 +315,9 @@ ATLAS_DEFAULTS: dict[str, Any] = {"a": "1/2", "v": "2", "max_length": 10, "max_w
 
 
 def cmd_atlas(args: argparse.Namespace) -> int:
+    from blank_traffic.experiments.atlas import atlas_experiment, check_atlas
+    from blank_traffic.experiments.common import load, parameters
     from blank_traffic.support import plot
-
-    from .atlas import atlas_experiment, check_atlas
-    from .common import load, parameters
 
     resolve(args, ATLAS_DEFAULTS)
     check_outputs(args, "atlas")

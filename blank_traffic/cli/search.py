@@ -25,13 +25,17 @@ import textwrap
 from fractions import Fraction
 from typing import TYPE_CHECKING, Any
 
-from blank_traffic.experiments.cli import count
+from blank_traffic.cli.experiments import count
+from blank_traffic.search.describe import (
+    describe_instance,
+    instance_json,
+    reading_of,
+    replay_command,
+)
 from blank_traffic.spec import ModelError, positive
 
-from .describe import describe_instance, instance_json, reading_of, replay_command
-
 if TYPE_CHECKING:
-    from .claims import Claim, Result
+    from blank_traffic.search.claims import Claim, Result
 
 WIDTH = 100
 
@@ -63,13 +67,13 @@ def check_budget(value: float | None, option: str = "--budget") -> float | None:
 
 def user_claim(spec_text: str, max_sites: int | None) -> Claim:
     """``module:name``: the user's claim, loaded and guarded (``search.user.load``)."""
-    from .user import load
+    from blank_traffic.search.user import load
 
     return load(spec_text, max_sites)
 
 
 def find_claim(args: argparse.Namespace) -> Claim:
-    from .registry import BY_ID
+    from blank_traffic.search.registry import BY_ID
 
     if args.claim_ref is not None:
         return user_claim(args.claim_ref, args.max_sites)
@@ -142,7 +146,7 @@ EXIT = {"counterexample": 1, "refuted": 1, "unknown": 3}
 
 def list_lines() -> list[str]:
     """``search --list``: id, label, engines, the sentence."""
-    from .registry import CLAIMS
+    from blank_traffic.search.registry import CLAIMS
 
     out = []
     wrap = textwrap.TextWrapper(width=WIDTH, initial_indent="    ", subsequent_indent="    ")
@@ -161,13 +165,13 @@ def cmd_search(args: argparse.Namespace) -> int:
             print(line)
         return 0
     if args.write_claims is not None:
-        from .docs import write_claims
+        from blank_traffic.search.docs import write_claims
 
         check_writable(args.write_claims, "--write-claims")
         write_claims(args.write_claims)
         return 0
     if args.all:
-        from .manifest import run_tier
+        from blank_traffic.search.manifest import run_tier
 
         if args.json is not None:
             check_writable(args.json, "--json")
@@ -186,8 +190,8 @@ def cmd_search(args: argparse.Namespace) -> int:
 
         check_scheduler(args.scheduler)
     claim = find_claim(args)
-    from .engines import run
-    from .user import CLAIM_FAILED, ClaimFailure
+    from blank_traffic.search.engines import run
+    from blank_traffic.search.user import CLAIM_FAILED, ClaimFailure
 
     engine = args.engine or claim.engines[0]
     check_engine_options(args, engine)
@@ -218,7 +222,7 @@ def cmd_search(args: argparse.Namespace) -> int:
             f"claim {claim.id}: its domain holds no instance ({result.domain}); a search of "
             "nothing proves nothing: widen --max-sites, --a, --v or the claim's Domain"
         )
-    from .sensitivity import annotate  # nonvacuous and sensitivity (issue 18)
+    from blank_traffic.search.sensitivity import annotate  # nonvacuous and sensitivity (issue 18)
 
     result = annotate(claim, result, args.max_sites, a_values, v_values)
     for line in report(result, claim):

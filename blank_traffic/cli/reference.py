@@ -7,7 +7,7 @@ import math
 import sys
 from typing import Any
 
-from blank_traffic.experiments.cli import count
+from blank_traffic.cli.experiments import count
 from blank_traffic.spec import ModelError
 
 
@@ -39,9 +39,8 @@ def register_vectors(parser: argparse.ArgumentParser) -> None:
 def cmd_generate(args: argparse.Namespace) -> int:
     from pathlib import Path
 
+    from blank_traffic.reference.vectors import write
     from blank_traffic.support.output import check_writable
-
-    from .vectors import write
 
     if not args.out.strip():  # Path("") is the current folder: say so rather than write there
         raise ModelError("--out is empty; give the folder to write into, e.g. --out vectors")
@@ -52,9 +51,8 @@ def cmd_generate(args: argparse.Namespace) -> int:
 
 
 def cmd_trace(args: argparse.Namespace) -> int:
+    from blank_traffic.reference.trace import ROOT, render
     from blank_traffic.support.output import check_writable, write_text
-
-    from .trace import ROOT, render
 
     if not (ROOT / "docs" / "ERRATA.md").is_file():
         raise ModelError(
@@ -95,7 +93,7 @@ def seconds(name: str, zero: bool = False) -> Any:
 
 def ops_list(text: str) -> frozenset[str]:
     """--require OP,...: names of the protocol's ops."""
-    from .conformance import OPS
+    from blank_traffic.reference.conformance import OPS
 
     names = frozenset(part.strip() for part in text.split(",") if part.strip())
     unknown = sorted(names - set(OPS))
@@ -190,7 +188,7 @@ class Progress:
     def __call__(self, result: Any, done: int, total: int) -> None:
         import time
 
-        from .conformance import FAIL, failure_lines
+        from blank_traffic.reference.conformance import FAIL, failure_lines
 
         if result.verdict == FAIL:
             self.failed += 1
@@ -209,8 +207,15 @@ class Progress:
 
 
 def cmd_conformance(args: argparse.Namespace) -> int:
-    from .conformance import OPS, check, exit_status, give_up_bound, report_json, report_lines
-    from .vectors import load
+    from blank_traffic.reference.conformance import (
+        OPS,
+        check,
+        exit_status,
+        give_up_bound,
+        report_json,
+        report_lines,
+    )
+    from blank_traffic.reference.vectors import load
 
     command = args.command[1:] if args.command[:1] == ["--"] else args.command
     if not command:

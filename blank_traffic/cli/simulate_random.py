@@ -16,11 +16,11 @@ from fractions import Fraction
 from typing import Any, TextIO
 
 import numpy as np
+
+from blank_traffic.impl.state import Chain, Line, Ring
+from blank_traffic.impl.units import denominator_lcm, make_units
 from blank_traffic.spec import ModelError, positive
 from blank_traffic.spec.model import check_boundary, check_steps
-
-from .state import Chain, Line, Ring
-from .units import denominator_lcm, make_units
 
 #: The engine's largest ring or window (Chain.from_arrays).
 MAX_LENGTH = 2**62
@@ -183,9 +183,8 @@ def summary_json(state: Chain, stats: RunStats, length: int, seed: int) -> dict[
 def simulate_random(args: argparse.Namespace, stream: TextIO | None = None) -> int:
     """The ``simulate --random N L`` command: check sizes, work and memory, run on the
     engine in chunks, print the summary (and write it with --json)."""
-    from blank_traffic.support.output import provenance, write_json
-
     from blank_traffic.cli import check_budget
+    from blank_traffic.support.output import provenance, write_json
 
     n, length = args.random
     a, v = positive(args.a, "a"), positive(args.v, "v")

@@ -18,11 +18,6 @@ from fractions import Fraction
 from typing import IO, Any
 
 from blank_traffic import __version__, diagram
-from blank_traffic.experiments.cli import register_atlas, register_fd, register_hysteresis
-from blank_traffic.experiments.report import register_report
-from blank_traffic.proofs.cli import register as register_prove
-from blank_traffic.reference.cli import register_conformance, register_vectors
-from blank_traffic.search.cli import register as register_search
 from blank_traffic.spec import (
     Config,
     ModelError,
@@ -294,7 +289,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         from blank_traffic.support.extras import require
 
         require("numpy", "simulate --random")
-        from blank_traffic.impl.cli import simulate_random
+        from blank_traffic.cli.simulate_random import simulate_random
 
         return simulate_random(args)
     text = read_configuration(args)
@@ -783,18 +778,30 @@ def register_examples(parser: argparse.ArgumentParser) -> None:
     parser.set_defaults(run=cmd_examples)
 
 
+def elsewhere(module: str, function: str) -> Callable[[argparse.ArgumentParser], None]:
+    """The register function ``function`` of ``blank_traffic.cli.MODULE``, imported when
+    called: a command loads only its own subcommand's module."""
+
+    def register(parser: argparse.ArgumentParser) -> None:
+        from importlib import import_module
+
+        getattr(import_module(f"blank_traffic.cli.{module}"), function)(parser)
+
+    return register
+
+
 #: Subcommands: (name, function that fills its parser, sets ``description`` and ``run``).
 EXTENSIONS: list[tuple[str, Callable[[argparse.ArgumentParser], None]]] = [
     ("simulate", register_simulate),
     ("examples", register_examples),
-    ("prove", register_prove),
-    ("search", register_search),
-    ("vectors", register_vectors),
-    ("conformance", register_conformance),
-    ("fd", register_fd),
-    ("hysteresis", register_hysteresis),
-    ("atlas", register_atlas),
-    ("report", register_report),
+    ("prove", elsewhere("prove", "register")),
+    ("search", elsewhere("search", "register")),
+    ("vectors", elsewhere("reference", "register_vectors")),
+    ("conformance", elsewhere("reference", "register_conformance")),
+    ("fd", elsewhere("experiments", "register_fd")),
+    ("hysteresis", elsewhere("experiments", "register_hysteresis")),
+    ("atlas", elsewhere("experiments", "register_atlas")),
+    ("report", elsewhere("report", "register_report")),
 ]
 
 
@@ -810,7 +817,9 @@ def summary_line(description: str | None, width: int = 76) -> str:
     return first[: first.rfind(" ", 0, width - 4)].rstrip(",;:") + " ..."
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    """The parser of every subcommand; with ``only``, that subcommand's alone is filled
+    (the others are names, so that a command loads only its own module)."""
     parser = _Parser(prog="blank-traffic", description=TOP_DESCRIPTION, epilog=TOP_EPILOG)
     parser.add_argument(
         "--version",
@@ -828,8 +837,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     for name, register in EXTENSIONS:
         child = sub.add_parser(name, help="")
-        register(child)
-        sub._choices_actions[-1].help = summary_line(child.description)
+        if only is None or name == only:
+            register(child)
+            sub._choices_actions[-1].help = summary_line(child.description)
     return parser
 
 
@@ -838,7 +848,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     arguments = list(sys.argv[1:] if argv is None else argv)
     set_command(arguments)
     try:
-        args = build_parser().parse_args(arguments)
+        named = arguments[0] if arguments else None
+        only = named if named in {name for name, _ in EXTENSIONS} else None
+        args = build_parser(only).parse_args(arguments)
         with reserve_stdout(claims_stdout(args)):  # --json -: the prints go to stderr
             return int(args.run(args))
     except SystemExit as done:  # --help, --version, and argparse's one-line errors

@@ -32,9 +32,9 @@ from typing import TYPE_CHECKING
 from blank_traffic.spec import ModelError
 
 if TYPE_CHECKING:
-    from .verdicts import Check
+    from blank_traffic.proofs.verdicts import Check
 
-from .run import Record, run_check
+from blank_traffic.proofs.run import Record, run_check
 
 WIDTH = 100
 
@@ -42,7 +42,7 @@ WIDTH = 100
 def check_certificate(path: str) -> int:
     """``prove --check-certificate PATH``: re-verify a certificate (proofs/certificate.py);
     0 when it proves its claim, 1 when it is rejected, 2 when it cannot be read."""
-    from .certificate import CertificateError, check
+    from blank_traffic.proofs.certificate import CertificateError, check
 
     try:
         with open(path, encoding="utf-8") as f:
@@ -168,7 +168,7 @@ def selected(ids: list[str]) -> list[Check]:
 
     require("z3", "blank-traffic prove")
     require("sympy", "blank-traffic prove")
-    from .checks import BY_ID, CHECKS  # z3 and sympy load only when checks run
+    from blank_traffic.proofs.checks import BY_ID, CHECKS  # z3 and sympy load only when checks run
 
     chosen: list[Check] = []
     unknown = []
@@ -216,7 +216,7 @@ def check_labels() -> tuple[list[tuple[str, str]], str]:
     from importlib.util import find_spec
 
     if all(find_spec(name) is not None for name in ("z3", "sympy")):
-        from .checks import CHECKS
+        from blank_traffic.proofs.checks import CHECKS
 
         return [(c.id, c.label) for c in CHECKS], ""
     from blank_traffic.search.manifest import load
