@@ -27,9 +27,11 @@ lint: install
 	$(BIN)/ruff format --check .
 	$(BIN)/mypy
 
-# Each check's solver budget (s).  thm-2.1-corrected needs about 340 s here, beyond prove's
-# default of 300; a check out of time is 'unknown', which the manifest comparison reports.
-PROVE_TIMEOUT ?= 900
+# Each check's solver budget (s).  thm-2.1-corrected needs about 340 s quiet and took 527 s
+# beside the test tiers in make verify (three jobs on two cores), beyond prove's default of
+# 300; a check out of time is 'unknown', which the manifest comparison reports.  A budget,
+# not a bound of any claim: raised from 900 to 1800 for the headroom under load.
+PROVE_TIMEOUT ?= 1800
 
 proofs: install
 	$(BIN)/blank-traffic prove --check-manifest --timeout $(PROVE_TIMEOUT) --json proofs-report.json

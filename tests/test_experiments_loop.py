@@ -119,7 +119,8 @@ def test_gentle_downward_transients_follow_the_ring_law() -> None:
 def test_the_headline_loops_meet_the_ring_laws() -> None:
     """docs/hysteresis/maximal-a1_2-L1000.json (the headline picture's data): each loop
     leaves at [L/(v + 1)] + 1 and, for v = 1, returns at the ring-return count; for v = 2, 3
-    at the largest M with N > D_0(M) (no ring of the k = 0 family, ring-atlas)."""
+    at the largest M with N > D_0(M) (no ring of the k = 0 family, ring-atlas); above the
+    return every V coming down is (e:00)'s lower branch (1/rho - 1)/w."""
     import json
     from pathlib import Path
 
@@ -135,3 +136,7 @@ def test_the_headline_loops_meet_the_ring_laws() -> None:
         assert lp["return_down"] == str(Fraction(back, length))
         if v == 1:
             assert back == return_count(length, a)
+        # coming down it stays on (e:00)'s lower branch (Law 3's k = 0) above the return
+        w = -(-1 // a)
+        lower = [(m, Fraction(V)) for m, V in lp["down"] if m > back]
+        assert lower and all(V == (Fraction(length, m) - 1) / w for m, V in lower)

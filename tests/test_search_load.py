@@ -69,3 +69,29 @@ def test_hypothesis_defaults_depend_on_the_clock(
     monkeypatch.setattr(settings, "__init__", defaults)
     got = random_entry("vel-lim")
     assert got["bounds"]["instances"] != pinned("vel-lim")["bounds"]["instances"]
+
+
+@pytest.fixture
+def two_burners() -> Any:
+    """Two processes that keep both cores busy for as long as the test runs."""
+    import subprocess
+    import sys
+
+    burners = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(2)]
+    try:
+        yield burners
+    finally:
+        for proc in burners:
+            proc.kill()
+            proc.wait()
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("claim_id", IDS)
+def test_random_entries_are_pinned_under_two_cpu_burners(two_burners: Any, claim_id: str) -> None:
+    """The same entries on a loaded machine, real load this time (issue 16): two processes
+    spin on the two cores while the engine runs; the pinned entry comes out the same.  (That
+    such a check can fail is shown with the jumping clock above: real load slows Hypothesis's
+    clock rules by a factor of two or three only, too little to trip them surely.)"""
+    assert all(proc.poll() is None for proc in two_burners)  # the load is really there
+    assert compared(random_entry(claim_id)) == compared(pinned(claim_id))
