@@ -64,3 +64,14 @@ def starts(paths: list[str]) -> list[str]:
                     f"[{r['wilson95'][0]}, {r['wilson95'][1]}] |"
                 )
     return rows
+
+
+if __name__ == "__main__":  # the module form of earlier releases: say where it went
+    import sys
+
+    print(
+        "blank-traffic: error: python -m blank_traffic.experiments.report is now the "
+        "subcommand: blank-traffic report " + " ".join(sys.argv[1:]),
+        file=sys.stderr,
+    )
+    raise SystemExit(2)

@@ -206,6 +206,13 @@ def test_report_is_a_subcommand_with_one_line_errors(
         code, out, err = run(argv, capsys)
         assert code == 2 and err.count("\n") == 1 and message in err, (argv, err)
         assert out == ""  # the usage no longer goes to stdout
+    import subprocess
+    import sys
+
+    old = [sys.executable, "-m", "blank_traffic.experiments.report", "loops", "h.json"]
+    done = subprocess.run(old, capture_output=True, text=True, check=False, cwd=tmp_path)
+    assert done.returncode == 2 and done.stdout == ""  # the old module form says where it went
+    assert done.stderr.count("\n") == 1 and "blank-traffic report loops h.json" in done.stderr
 
 
 def test_constructions_at_their_boundary() -> None:
