@@ -6,14 +6,15 @@ check them against every ring of a size; ``experiments.figures`` draws them."""
 from __future__ import annotations
 
 from fractions import Fraction
-from math import ceil
+
+from blank_traffic.spec import w as spec_w
 
 F = Fraction
 
 
 def whole_w(a: Fraction) -> int:
-    """w = ceil(1/a) (Fig. 1)."""
-    return ceil(1 / a)
+    """w = ceil(1/a) (Fig. 1), the spec's w(0) (e:weight)."""
+    return spec_w(0, a)
 
 
 def has_lower(length: int, m: int, a: Fraction, slack: int = 0) -> bool:

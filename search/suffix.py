@@ -68,25 +68,23 @@ def applies(claim: Claim, lay: en.Layer) -> bool:
 # --- counting completions and the least of them ------------------------------------------------
 
 
+def allowed_sites(
+    length: int, grid: en.Grid, first: Any, last: Any
+) -> tuple[tuple[bool, ...], ...]:
+    """``enumerate``'s ``allowed[i][s]`` for strings of ``length`` sites (symbols as there:
+    0 a hole, 1 + k velocity k/q) with symbol s allowed first when ``first(s)``, last when
+    ``last(s)``."""
+    return tuple(
+        tuple((i > 0 or first(s)) and (i < length - 1 or last(s)) for s in range(grid.symbols))
+        for i in range(length)
+    )
+
+
 def strings(length: int, grid: en.Grid, first: Any, last: Any, end: Any) -> int:
-    """The admissible strings of ``length`` sites (symbols as in ``enumerate``: 0 a hole,
-    1 + k velocity k/q) with symbol s allowed first when ``first(s)``, last when
-    ``last(s)``, ending in a state h (holes still forced) with ``end(h)``; from state 0."""
-    states = grid.forced + 1
-    counts = [1] + [0] * (states - 1)
-    for i in range(length):
-        nxt = [0] * states
-        for h, ways in enumerate(counts):
-            if not ways:
-                continue
-            for s in range(grid.symbols):
-                if (i == 0 and not first(s)) or (i == length - 1 and not last(s)):
-                    continue
-                nh = en.next_state(h, s, grid)
-                if nh is not None:
-                    nxt[nh] += ways
-        counts = nxt
-    return sum(ways for h, ways in enumerate(counts) if end(h))
+    """The admissible strings of ``length`` sites (``allowed_sites``) ending in a state h
+    (holes still forced) with ``end(h)``, from state 0: ``enumerate.completions``' count."""
+    ends = tuple(bool(end(h)) for h in range(grid.forced + 1))
+    return en.completions(allowed_sites(length, grid, first, last), ends, grid)[0][0]
 
 
 def least(length: int, grid: en.Grid, first: Any, last: Any, end: Any) -> tuple[int, ...] | None:
@@ -94,9 +92,7 @@ def least(length: int, grid: en.Grid, first: Any, last: Any, end: Any) -> tuple[
     as entries (-1 a hole, else x q); None if there is none."""
     states = grid.forced + 1
     inf = length + 1
-
-    def allowed(i: int, s: int) -> bool:
-        return not ((i == 0 and not first(s)) or (i == length - 1 and not last(s)))
+    ok = allowed_sites(length, grid, first, last)
 
     # fewest[i][h]: the fewest particles on sites i..length-1 from state h
     fewest = [[inf] * states for _ in range(length + 1)]
@@ -104,7 +100,7 @@ def least(length: int, grid: en.Grid, first: Any, last: Any, end: Any) -> tuple[
     for i in range(length - 1, -1, -1):
         for h in range(states):
             for s in range(grid.symbols):
-                nh = en.next_state(h, s, grid) if allowed(i, s) else None
+                nh = en.next_state(h, s, grid) if ok[i][s] else None
                 if nh is not None:
                     fewest[i][h] = min(fewest[i][h], fewest[i + 1][nh] + (s > 0))
     if fewest[0][0] >= inf:
@@ -112,7 +108,7 @@ def least(length: int, grid: en.Grid, first: Any, last: Any, end: Any) -> tuple[
     out, h, need = [], 0, fewest[0][0]
     for i in range(length):
         for s in range(grid.symbols):
-            nh = en.next_state(h, s, grid) if allowed(i, s) else None
+            nh = en.next_state(h, s, grid) if ok[i][s] else None
             if nh is not None and fewest[i + 1][nh] + (s > 0) == need:
                 out.append(s - 1)
                 need -= s > 0
