@@ -25,6 +25,14 @@ FULL_EXTRA = 2
 
 Entry = dict[str, Any]
 
+#: Why the full tier's exhaustive entries carry no nonvacuous count and no sensitivity
+#: verdict: both are properties of the quick domains, pinned in the manifest and checked by
+#: ``make verify``; the spec would evaluate each of the full tier's larger domains again.
+FULL_UNANNOTATED = (
+    "not computed in the full tier: nonvacuous and sensitivity are checked on the quick "
+    "tier's domains (proofs/manifest.json)"
+)
+
 
 def load(path: Path | None = None) -> dict[str, Any]:
     """The manifest as data (the installed package's copy by default)."""
@@ -146,7 +154,8 @@ def run_search_tier(tier: str, scheduler: str | None = None, log: Any = None) ->
             else:
                 options["scheduler"] = scheduler
             result = run(claim, engine, **options)
-            result = annotate(claim, result, sites)  # exhaustive: nonvacuous, sensitivity
+            if tier == "quick":
+                result = annotate(claim, result, sites)  # exhaustive: nonvacuous, sensitivity
             if log is not None:
                 print(
                     f"  {claim.id} {engine}: {result.verdict} ({result.instances}, "
@@ -154,7 +163,10 @@ def run_search_tier(tier: str, scheduler: str | None = None, log: Any = None) ->
                     file=log,
                     flush=True,
                 )
-            out.append(search_entry(claim, result, tier, sites, examples))
+            entry = search_entry(claim, result, tier, sites, examples)
+            if tier == "full" and engine == "exhaustive":
+                entry["unannotated"] = FULL_UNANNOTATED
+            out.append(entry)
     return out
 
 
