@@ -45,7 +45,6 @@ SUBCOMMANDS = (
     "hysteresis",
     "atlas",
     "conformance",
-    "vectors",
 )
 TIMEOUT = 300
 

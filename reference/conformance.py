@@ -183,7 +183,7 @@ def all_cases(vectors: dict[str, dict[str, Any]], only: str | None = None) -> li
         except (KeyError, TypeError, ValueError, AttributeError) as err:
             raise ModelError(
                 f"--vectors: {name} is not a vector file its tests cannot be read ({err!r:.80}); "
-                "regenerate it with blank-traffic vectors generate --out DIR"
+                "regenerate it with python tools/vectors.py --out DIR in a checkout"
             ) from None
     return out
 

@@ -1,4 +1,4 @@
-"""Conformance vectors generated from the spec alone (``blank-traffic vectors generate``).
+"""Conformance vectors generated from the spec alone (``python tools/vectors.py``).
 
 Three files, each a header and tests grouped by (boundary, a, v) in the manner of
 C2SP/wycheproof: vectors/ring.json and vectors/line.json (the dynamics T of (e:maps), jams
@@ -40,7 +40,7 @@ FILES = ("ring.json", "line.json", "signed.json")
 SCHEMA = "schema.json"
 #: The version of the hand-kept vectors/schema.json the files follow (its "version").
 SCHEMA_VERSION = "2"
-COMMAND = "blank-traffic vectors generate"
+COMMAND = "python tools/vectors.py"
 MODEL = "blank-traffic: M. Blank, J. Stat. Phys. 120 (2005) 627, arXiv:math/0408240"
 
 A_VALUES = ("1/4", "1/3", "1/2", "3/5", "1", "3/2", "2", "3")
@@ -669,9 +669,9 @@ def load(folder: str | Path | None = None) -> dict[str, dict[str, Any]]:
     for name in FILES:
         path = root / name
         where = f"--vectors {root}: {name}"
-        fix = f"regenerate it with {COMMAND} --out DIR, or give the shipped vectors"
+        fix = f"regenerate it with {COMMAND} --out DIR in a checkout, or give the shipped vectors"
         if not path.is_file():
-            raise ModelError(f"{where} is missing; run {COMMAND} --out {root}")
+            raise ModelError(f"{where} is missing; run {COMMAND} --out {root} in a checkout")
         if path.stat().st_size > MAX_FILE_BYTES:
             raise ModelError(f"{where} is over {MAX_FILE_BYTES >> 20} MB; {fix}")
         try:

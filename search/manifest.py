@@ -2,7 +2,7 @@
 claim and engine the verdict, the bound as structured fields and, when refuted, the
 counterexample.  Symbolic entries come from the proofs checks (``blank-traffic prove``);
 exhaustive and random entries from the search's quick tier (``blank-traffic search --all``).
-``blank-traffic prove --write-manifest`` writes it; ``make verify`` compares against it."""
+``python tools/manifest.py`` (in a checkout) writes it; ``make verify`` compares against it."""
 
 from __future__ import annotations
 
@@ -220,7 +220,7 @@ def write(entries: list[Entry], path: Path = MANIFEST) -> None:
         "comment": (
             "Expected verdict and bound of every claim and engine: symbolic entries from "
             "`blank-traffic prove`, exhaustive and random entries from the quick tier of "
-            "`blank-traffic search --all`. Written by `blank-traffic prove --write-manifest`; "
+            "`blank-traffic search --all`. Written by `python tools/manifest.py`; "
             "make verify fails when a verdict, bound, instance count or counterexample changes."
         ),
         "schema": "manifest.schema.json",
@@ -266,8 +266,8 @@ def run_tier(tier: str, check: bool, json_path: str | None, scheduler: str | Non
             return 1
         if problems:
             print(
-                "blank-traffic search: a result changed; if intended, rerun "
-                "blank-traffic prove --write-manifest",
+                "blank-traffic search: a result changed; if intended, rewrite the manifest "
+                "with python tools/manifest.py in a checkout",
                 file=sys.stderr,
             )
             return 1

@@ -236,7 +236,7 @@ def reserve_stdout(active: bool) -> Iterator[None]:
 
 
 #: The options of the commands that name an output file.
-OUTPUT_OPTIONS = ("json", "png", "svg", "report", "write_claims")
+OUTPUT_OPTIONS = ("json", "png", "svg", "report")
 
 
 def claims_stdout(args: object) -> bool:

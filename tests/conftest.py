@@ -1,7 +1,10 @@
 """Hypothesis runs derandomized: the same inputs, the same outcome, on every machine."""
 
+import importlib.util
 import signal
+from collections.abc import Callable
 from pathlib import Path
+from types import ModuleType
 
 import pytest
 from hypothesis import HealthCheck, settings
@@ -61,3 +64,20 @@ def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
     for item in items:
         if Path(str(item.fspath)).name in SLOW_FILES:
             item.add_marker(pytest.mark.slow)
+
+
+@pytest.fixture
+def tool(monkeypatch: pytest.MonkeyPatch) -> Callable[[str], ModuleType]:
+    """A maintainer script of tools/ by name (``tool("vectors")``), loaded as a module with
+    tools/ on sys.path, as running the script puts it there; ``.main(argv)`` runs it."""
+    folder = Path(__file__).resolve().parent.parent / "tools"
+    monkeypatch.syspath_prepend(str(folder))
+
+    def load(name: str) -> ModuleType:
+        found = importlib.util.spec_from_file_location(f"tools_{name}", folder / f"{name}.py")
+        assert found is not None and found.loader is not None, name
+        module = importlib.util.module_from_spec(found)
+        found.loader.exec_module(module)
+        return module
+
+    return load

@@ -595,7 +595,6 @@ CLI_TEMPLATES: list[list[str]] = [
     ["simulate", "01..1.", "--a", "1/2", "--json", "@JSON"],
     ["simulate", "--config-file", "config.txt", "--a", "1/2"],
     ["examples", "fig2"],
-    ["vectors", "generate", "--out", "/nonexistent-folder"],
     ["conformance", "--vectors", "/nonexistent-folder", "--timeout", "1", "--report", "@JSON"],
     [
         "fd",
@@ -643,7 +642,6 @@ CLI_SLOTS = [
     [5],
     [2],
     [1],
-    [3],
     [2, 4, 6],
     [2, 4, 6, 8, 10, 12, 14],
     [2, 4, 6, 8, 10, 12],
@@ -1267,10 +1265,6 @@ PROVE_IGNORED = [
     ["prove", "--list", "num-part"],
     ["prove", "--list", "--json", "@OUT"],
     ["prove", "--list", "--quiet"],
-    ["prove", "--search-only"],
-    ["prove", "num-part", "--search-only"],
-    ["prove", "--write-manifest", "--json", "@OUT"],
-    ["prove", "--write-manifest", "num-part"],
 ]
 
 

@@ -205,13 +205,11 @@ def cli(argv: list[str]) -> tuple[int, str]:
         (["fd", "--seed", "-1"], ["--seed must be a whole number"]),
         (["atlas", "--max-length", "0"], ["--max-length must be a whole number >= 1"]),
         (["atlas", "--max-length", "3", "--max-work", "105"], ["106 site-steps", "--max-work"]),
-        (["vectors", "generate", "--out", ""], ["--out is empty"]),
         # an empty file name was read as "no file": prove then ran every check
         (["prove", "num-part", "--json", ""], ["--json is empty"]),
         (["search", "num-part", "--json", " "], ["--json is empty"]),
         (["simulate", "0.", "--a", "1/2", "--json", ""], ["--json is empty"]),
         (["fd", "--length", "6", "--densities", "1/3", "--png", ""], ["--png is empty"]),
-        (["vectors", "generate", "--out", "1" * 5000], ["--out 1111", "cannot write there"]),
     ],
 )
 def test_experiments_and_vectors_refuse_in_one_line(argv: list[str], words: list[str]) -> None:

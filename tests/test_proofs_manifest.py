@@ -77,19 +77,3 @@ def test_theorem_bounds_are_written_from_the_windows_queried() -> None:
     )
     assert window_bound({w: 2 for w in CORRECTED}) == "windows <= 2 sites, ceil(1/a) in 1..5"
     assert window_bound({1: 8, 2: 7}) == "windows <= 8 sites for a >= 1/1, <= 7 for a >= 1/2"
-
-
-def test_write_manifest_refuses_outside_a_checkout(
-    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
-) -> None:
-    """An installed package has no pyproject.toml above its proofs/: --write-manifest would
-    rewrite the installed manifest, so it refuses in one line before any check runs."""
-    from blank_traffic.search import manifest
-
-    installed = tmp_path / "site-packages" / "blank_traffic" / "proofs" / "manifest.json"
-    monkeypatch.setattr(manifest, "MANIFEST", installed)
-    monkeypatch.setattr(manifest, "run_search_tier", lambda *a, **k: pytest.fail("ran"))
-    assert main(["prove", "--write-manifest", "--search-only"]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "run it in a clone of blank-traffic" in err[0]
-    assert not installed.parent.exists()

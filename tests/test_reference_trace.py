@@ -12,7 +12,6 @@ from blank_traffic.reference import trace
 from blank_traffic.reference.vectors import schema
 
 from blank_traffic import spec
-from blank_traffic.cli import main
 
 ROOT = Path(__file__).resolve().parent.parent
 PAPER = "blank-2005-hysteresis.tex"
@@ -23,11 +22,12 @@ def table() -> list[trace.Row]:
     return trace.rows()[0]
 
 
-def test_traceability_is_up_to_date(tmp_path: Path) -> None:
+def test_traceability_is_up_to_date(tmp_path: Path, tool) -> None:
+    """The maintainer script writes, byte for byte, the checked-in file."""
     out = tmp_path / "TRACEABILITY.md"
-    assert main(["vectors", "trace", "--out", str(out)]) == 0
-    assert out.read_text() == (ROOT / "docs" / "TRACEABILITY.md").read_text(), (
-        "docs/TRACEABILITY.md is stale; regenerate with: blank-traffic vectors trace"
+    assert tool("traceability").main(["--out", str(out)]) == 0
+    assert out.read_bytes() == (ROOT / "docs" / "TRACEABILITY.md").read_bytes(), (
+        "docs/TRACEABILITY.md is stale; regenerate with: python tools/traceability.py"
     )
 
 

@@ -41,16 +41,19 @@ def built() -> dict:
     return V.build_tests()
 
 
-def test_checked_in_vectors_up_to_date(built: dict, docs: dict[str, dict]) -> None:
-    """As BLAKE3's test: regenerate from the spec and compare byte for byte (the ids from
-    the checked-in files, as ``vectors generate --out vectors`` takes them)."""
-    fresh = V.render(copy.deepcopy(built), docs)
-    assert set(fresh) == set(V.FILES)  # schema.json is kept by hand, never generated
+def test_checked_in_vectors_up_to_date(
+    built: dict, tmp_path: Path, tool, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """As BLAKE3's test: regenerate from the spec and compare byte for byte.  The maintainer
+    script writes into an empty folder, so the ids are the checked-in files', as when it
+    rewrites vectors/; the spec's work is the fixture's (built once for the module)."""
+    monkeypatch.setattr(V, "build_tests", lambda: copy.deepcopy(built))
+    assert tool("vectors").main(["--out", str(tmp_path)]) == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(V.FILES)  # not schema.json
     for name in V.FILES:
-        checked_in = (VECTORS / name).read_text(encoding="utf-8")
-        assert fresh[name] == checked_in, (
+        assert (tmp_path / name).read_bytes() == (VECTORS / name).read_bytes(), (
             f"vectors/{name} differs from what the spec generates; regenerate with: "
-            "blank-traffic vectors generate --out vectors"
+            "python tools/vectors.py"
         )
 
 

@@ -72,8 +72,12 @@ def test_recorded_counterexamples_replay_through_the_spec() -> None:
             assert not BY_ID[e["claim"]].holds(inst), e["claim"]
 
 
-def test_claims_md_is_up_to_date() -> None:
-    expected = docs.render_claims(manifest.load())
-    assert docs.CLAIMS_MD.read_text(encoding="utf-8") == expected, (
-        "docs/CLAIMS.md is stale: run blank-traffic search --write-claims docs/CLAIMS.md"
+def test_claims_md_is_up_to_date(tmp_path, tool) -> None:
+    """The maintainer script writes, byte for byte, the checked-in file (the registry and
+    the manifest rendered)."""
+    out = tmp_path / "CLAIMS.md"
+    assert tool("claims_doc").main(["--out", str(out)]) == 0
+    assert out.read_text(encoding="utf-8") == docs.render_claims(manifest.load())
+    assert out.read_bytes() == docs.CLAIMS_MD.read_bytes(), (
+        "docs/CLAIMS.md is stale: run python tools/claims_doc.py"
     )

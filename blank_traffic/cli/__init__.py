@@ -639,13 +639,19 @@ class _Parser(argparse.ArgumentParser):
         super().__init__(*args, **kwargs)
 
     def error(self, message: str) -> None:  # type: ignore[override]
-        self.exit(2, f"blank-traffic: error: {' '.join(message.split())}\n")
+        self.exit(2, f"{self.prog.split()[0]}: error: {' '.join(message.split())}\n")
 
     def format_help(self) -> str:
         return plain(super().format_help())
 
     def format_usage(self) -> str:
         return plain(super().format_usage())
+
+
+def new_parser(prog: str, description: str) -> argparse.ArgumentParser:
+    """A parser with the help and the one-line errors of the command line, named ``prog``
+    (for the maintainer scripts of tools/, run by ``run``)."""
+    return _Parser(prog=prog, description=description)
 
 
 def add_limits(parser: argparse.ArgumentParser) -> None:
@@ -796,7 +802,6 @@ EXTENSIONS: list[tuple[str, Callable[[argparse.ArgumentParser], None]]] = [
     ("examples", register_examples),
     ("prove", elsewhere("prove", "register")),
     ("search", elsewhere("search", "register")),
-    ("vectors", elsewhere("reference", "register_vectors")),
     ("conformance", elsewhere("reference", "register_conformance")),
     ("fd", elsewhere("experiments", "register_fd")),
     ("hysteresis", elsewhere("experiments", "register_hysteresis")),
@@ -847,34 +852,83 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run one command; the exit status: 0 done, 1 failure found, 2 bad input, 130 Ctrl-C."""
     arguments = list(sys.argv[1:] if argv is None else argv)
     set_command(arguments)
-    try:
+
+    def build() -> argparse.ArgumentParser:
+        line = moved(arguments)
+        if line is not None:
+            raise ModelError(line)
         named = arguments[0] if arguments else None
-        only = named if named in {name for name, _ in EXTENSIONS} else None
-        args = build_parser(only).parse_args(arguments)
+        return build_parser(named if named in {name for name, _ in EXTENSIONS} else None)
+
+    return run(build, arguments, exit_now=argv is None)
+
+
+def run(
+    build: Callable[[], argparse.ArgumentParser],
+    arguments: list[str],
+    prog: str = "blank-traffic",
+    exit_now: bool = False,
+) -> int:
+    """Parse ``arguments`` with the parser ``build()`` makes and run the command they name
+    (its ``run``), under the rules of the command line: bad input one line ``PROG: error:
+    ...`` and exit status 2, Ctrl-C one line and 130 (at once with ``exit_now``), never a
+    traceback.  The maintainer scripts of tools/ run by it too."""
+    try:
+        args = build().parse_args(arguments)
         with reserve_stdout(claims_stdout(args)):  # --json -: the prints go to stderr
             return int(args.run(args))
     except SystemExit as done:  # --help, --version, and argparse's one-line errors
         return done.code if isinstance(done.code, int) else (0 if done.code is None else 2)
     except ModelError as err:
-        print(f"blank-traffic: error: {' '.join(str(err).split())}", file=sys.stderr)
+        print(f"{prog}: error: {' '.join(str(err).split())}", file=sys.stderr)
         return 2
     except MemoryError:
-        print("blank-traffic: error: out of memory; run a smaller input", file=sys.stderr)
+        print(f"{prog}: error: out of memory; run a smaller input", file=sys.stderr)
         return 2
     except ModuleNotFoundError as err:
         line = missing_extra(err)
         if line is None:
             raise
-        print(f"blank-traffic: error: {line}", file=sys.stderr)
+        print(f"{prog}: error: {line}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print("blank-traffic: interrupted", file=sys.stderr)
-        if argv is None:
+        print(f"{prog}: interrupted", file=sys.stderr)
+        if exit_now:
             _exit_now(130)
         return 130
     except BrokenPipeError:
         _quiet_stdout()
         return 0
+
+
+#: Maintainer commands that left the installed command line for the scripts of tools/
+#: (issue 16): the old form (subcommand, then the word that names it) and its script.
+MOVED = {
+    ("vectors", "generate"): "python tools/vectors.py",
+    ("vectors", "trace"): "python tools/traceability.py",
+    ("prove", "--write-manifest"): "python tools/manifest.py",
+    ("prove", "--search-only"): "python tools/manifest.py --search-only",
+    ("search", "--write-claims"): "python tools/claims_doc.py",
+}
+
+
+def moved(arguments: list[str]) -> str | None:
+    """The line for an old form of a maintainer command (``MOVED``), naming its script,
+    or None: ``vectors`` by its next word, the options of ``prove`` and ``search`` anywhere."""
+    head, words = arguments[:1], [word.split("=", 1)[0] for word in arguments[1:]]
+    for (command, word), script in MOVED.items():
+        if head == [command] and word in (words[:1] if command == "vectors" else words):
+            return (
+                f"{command} {word} is a maintainer command now: run {script} in a checkout "
+                "of blank-traffic (tools/README.md)"
+            )
+    if head == ["vectors"]:
+        return (
+            "vectors generate and vectors trace are maintainer commands now: run python "
+            "tools/vectors.py or python tools/traceability.py in a checkout of blank-traffic "
+            "(tools/README.md); blank-traffic conformance reads the shipped vectors"
+        )
+    return None
 
 
 def missing_extra(err: ModuleNotFoundError) -> str | None:

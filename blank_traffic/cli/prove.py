@@ -13,11 +13,9 @@ Each check is proved (for all inputs: by locality, symbolically, or for every wi
 length by a complete automaton), verified-bounded (within the bound
 shown), refuted (a counterexample the spec confirms, printed under the table with the
 command that replays it) or unknown (out of time).  The exit status is 0 when every verdict
-and bound is the manifest's, 1 when one differs, 2 on bad input.
---write-manifest runs every check and the quick tier of blank-traffic search and rewrites
-proofs/manifest.json.  The every-length checks (ids ending in :grid-a=A, docs/PROOFS.md)
-write certificates to proofs/certificates/; --check-certificate re-verifies one (exit 0
-when it proves its claim, 1 when rejected).
+and bound is the manifest's, 1 when one differs, 2 on bad input.  The every-length checks
+(ids ending in :grid-a=A, docs/PROOFS.md) write certificates to proofs/certificates/;
+--check-certificate re-verifies one (exit 0 when it proves its claim, 1 when rejected).
 """
 
 from __future__ import annotations
@@ -232,16 +230,10 @@ def check_labels() -> tuple[list[tuple[str, str]], str]:
 def refuse_ignored(args: argparse.Namespace) -> None:
     """Options that would be silently ignored beside others, refused in one line (issue
     17, item 8)."""
-    pairs = [
-        (args.list, "--list", [("ids", args.ids), ("--json", args.json), ("--quiet", args.quiet)]),
-        (args.write_manifest, "--write-manifest", [("--json", args.json)]),
-    ]
-    for active, name, others in pairs:
-        extra = [option for option, value in others if value]
-        if active and extra:
-            raise ModelError(f"{name} ignores {', '.join(extra)}; drop them, or drop {name}")
-    if args.search_only and not args.write_manifest:
-        raise ModelError("--search-only goes with --write-manifest; add it, or drop --search-only")
+    others = [("ids", args.ids), ("--json", args.json), ("--quiet", args.quiet)]
+    extra = [option for option, value in others if value]
+    if args.list and extra:
+        raise ModelError(f"--list ignores {', '.join(extra)}; drop them, or drop --list")
 
 
 def cmd_prove(args: argparse.Namespace) -> int:
@@ -257,10 +249,6 @@ def cmd_prove(args: argparse.Namespace) -> int:
         for line in list_lines():
             print(line)
         return 0
-    if args.write_manifest:
-        if args.ids:
-            raise ModelError("--write-manifest runs every check; drop the ids")
-        return write_manifest(timeout, args.search_only)
     checks = selected(args.ids)
     records = []
     for check in checks:
@@ -283,37 +271,11 @@ def cmd_prove(args: argparse.Namespace) -> int:
         print(f"blank-traffic prove: manifest mismatch: {line}", file=sys.stderr)
     if problems:
         print(
-            "blank-traffic prove: a verdict or bound changed; if that is intended, rerun "
-            "blank-traffic prove --write-manifest",
+            "blank-traffic prove: a verdict or bound changed; if that is intended, rewrite "
+            "the manifest with python tools/manifest.py in a checkout",
             file=sys.stderr,
         )
         return 1
-    return 0
-
-
-def write_manifest(timeout: float, search_only: bool = False) -> int:
-    """Every check and the search's quick tier, written to proofs/manifest.json; with
-    ``search_only`` the symbolic entries are kept as recorded and only the search reruns."""
-    from blank_traffic.search import manifest
-
-    if not (manifest.MANIFEST.parent.parent / "pyproject.toml").is_file():
-        raise ModelError(
-            "--write-manifest rewrites the repository's proofs/manifest.json: run it in a "
-            "clone of blank-traffic installed with pip install -e ., not from an installed "
-            f"package ({manifest.MANIFEST.parent})"
-        )
-    if search_only:
-        entries = [e for e in manifest.load()["entries"] if e["engine"] == "symbolic"]
-    else:
-        entries = manifest.run_symbolic(timeout, log=sys.stderr)
-    unknown = [e["check"] for e in entries if e["verdict"] == "unknown"]
-    if unknown:
-        raise ModelError(f"--write-manifest: {', '.join(unknown)} ran out of time; raise --timeout")
-    entries += manifest.run_search_tier("quick", log=sys.stderr)
-    data = {"comment": "", "schema": "manifest.schema.json", "entries": entries}
-    manifest.validate(data)
-    manifest.write(entries)
-    print(f"wrote {manifest.MANIFEST} ({len(entries)} entries)")
     return 0
 
 
@@ -343,15 +305,5 @@ def register(parser: argparse.ArgumentParser) -> None:
         "--check-certificate",
         metavar="PATH",
         help="re-verify the certificate of an every-length proof (docs/PROOFS.md) and exit",
-    )
-    parser.add_argument(
-        "--write-manifest",
-        action="store_true",
-        help="run every check and the search quick tier, rewrite proofs/manifest.json",
-    )
-    parser.add_argument(
-        "--search-only",
-        action="store_true",
-        help="with --write-manifest: keep the recorded checks, rerun only the search quick tier",
     )
     parser.set_defaults(run=cmd_prove)

@@ -164,12 +164,6 @@ def cmd_search(args: argparse.Namespace) -> int:
         for line in list_lines():
             print(line)
         return 0
-    if args.write_claims is not None:
-        from blank_traffic.search.docs import write_claims
-
-        check_writable(args.write_claims, "--write-claims")
-        write_claims(args.write_claims)
-        return 0
     if args.all:
         from blank_traffic.search.manifest import run_tier
 
@@ -313,8 +307,5 @@ def register(parser: argparse.ArgumentParser) -> None:
         "--check-manifest",
         action="store_true",
         help="with --all: fail when a result differs from proofs/manifest.json",
-    )
-    parser.add_argument(
-        "--write-claims", metavar="FILE", help="write docs/CLAIMS.md from the registry"
     )
     parser.set_defaults(run=cmd_search)
