@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: install test test-all verify checks lint proofs bench figures clean dist wheel-check search-quick search-full mutation
+.PHONY: install test test-all verify checks lint proofs bench figures clean dist wheel-check search-quick search-full mutation vectors trace claims manifest
 
 install: $(STAMP)
 
@@ -78,3 +78,22 @@ clean:
 TARGET ?= all
 mutation: install
 	$(BIN)/python tools/mutation.py $(TARGET) --max-children 1
+
+# The maintainer scripts of tools/ (tools/README.md, not installed): regenerate the checked-in
+# files that tests compare with what the code writes (vectors/*.json, docs/TRACEABILITY.md,
+# docs/CLAIMS.md; seconds each).
+vectors: install
+	$(BIN)/python tools/vectors.py
+
+trace: install
+	$(BIN)/python tools/traceability.py
+
+claims: install
+	$(BIN)/python tools/claims_doc.py
+
+# Rewrite proofs/manifest.json: every formal check (each with the budget of make proofs) and
+# the search's quick tier (long: not part of verify); then the two documents that show it.
+manifest: install
+	$(BIN)/python tools/manifest.py --timeout $(PROVE_TIMEOUT)
+	$(BIN)/python tools/claims_doc.py
+	$(BIN)/python tools/traceability.py
