@@ -199,19 +199,27 @@ def shard(job: Job) -> dict[str, Any]:
 
 
 def atlas_experiment(
-    a: object, v: object, max_length: int, scheduler: str | None = None
+    a: object,
+    v: object,
+    max_length: int,
+    scheduler: str | None = None,
+    *,
+    max_work: int | None = None,
 ) -> dict[str, Any]:
-    """The atlas as JSON-ready data (every V exact)."""
+    """The atlas as JSON-ready data (every V exact).  Refused before it starts beyond
+    ``max_work`` estimated site-steps (``work.atlas_work``; default
+    ``spec.limits.COMMAND_MAX_SITE_STEPS``, the default of ``atlas --max-work``)."""
     from blank_traffic.support.output import provenance
     from blank_traffic.support.sweep import sweep
 
-    from .work import MAX_WORK, atlas_work, check_work
+    from .work import atlas_work, check_work, work_limit
 
     acc, vmax = parameters(a, v)
     check_atlas(acc, vmax, max_length)
     max_length = int(max_length)
-    need = atlas_work(acc, vmax, max_length, MAX_WORK)  # the CLI's default limit
-    check_work(need, f"atlas up to {max_length} sites", MAX_WORK, at_least=True)
+    limit = work_limit(max_work)
+    need = atlas_work(acc, vmax, max_length, limit)
+    check_work(need, f"atlas up to {max_length} sites", limit, at_least=True, option="max_work")
     _, q, _, _ = units(acc, vmax)
     jobs: list[Job] = []
     for length in range(1, max_length + 1):

@@ -167,8 +167,12 @@ def fundamental_diagram_experiment(
     seeds: int = 1,
     seed0: int = 0,
     scheduler: str | None = None,
+    *,
+    max_work: int | None = None,
 ) -> dict[str, Any]:
-    """The whole diagram as JSON-ready data (every number exact, "p/q")."""
+    """The whole diagram as JSON-ready data (every number exact, "p/q").  Refused before
+    it starts beyond ``max_work`` estimated site-steps (``work.ring_work`` a ring; default
+    ``spec.limits.COMMAND_MAX_SITE_STEPS``, the default of ``fd --max-work``)."""
     from blank_traffic.spec.params import whole
     from blank_traffic.support.output import provenance
     from blank_traffic.support.sweep import sweep
@@ -185,10 +189,12 @@ def fundamental_diagram_experiment(
     if isinstance(starts, str) or not isinstance(starts, (list, tuple)) or not starts:
         raise ModelError(f"starts must be a nonempty list of {', '.join(FAMILIES)}")
     starts = check_starts(",".join(str(s) for s in starts), vmax)
-    from .work import MAX_WORK, check_work, ring_work
+    from .work import check_work, ring_work, work_limit
 
+    limit = work_limit(max_work)
     rings = len(densities) * sum(seeds if s in RANDOM_FAMILIES else 1 for s in starts)
-    check_work(rings * ring_work(length, acc, vmax), f"fd: {rings} rings", MAX_WORK)
+    need = rings * ring_work(length, acc, vmax)
+    check_work(need, f"fd: {rings} rings", limit, option="max_work")
     jobs, skipped = jobs_for(acc, vmax, length, densities, starts, seeds, seed0)
     points = sweep(point, jobs, scheduler, label="fd")
     return {

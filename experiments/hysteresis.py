@@ -262,20 +262,27 @@ def hysteresis_experiment(
     protocol: str,
     seeds: list[int],
     scheduler: str | None = None,
+    *,
+    max_work: int | None = None,
 ) -> dict[str, Any]:
-    """The loops as JSON-ready data: one loop per seed (one for gentle)."""
+    """The loops as JSON-ready data: one loop per seed (one for gentle).  Refused before
+    it starts beyond ``max_work`` estimated site-steps (``work.ring_work`` for each of the
+    2 L - 3 rings of a loop; default ``spec.limits.COMMAND_MAX_SITE_STEPS``, the default of
+    ``hysteresis --max-work``)."""
     from blank_traffic.support.output import provenance
     from blank_traffic.support.sweep import sweep
 
     from .common import check_length, check_seeds
-    from .work import MAX_WORK, check_work, ring_work
+    from .work import check_work, ring_work, work_limit
 
     acc, vmax = parameters(a, v)
     check_protocol(protocol)
     length = check_length(length, 3, "--length (at least 3 for a loop up and down)")
     runs = check_seeds(seeds) if protocol == "random" else check_seeds(seeds)[:1]
-    rings = len(runs) * (2 * length - 3)  # the API's work limit is the CLI's default
-    check_work(rings * ring_work(length, acc, vmax), f"{len(runs)} loops", MAX_WORK)
+    limit = work_limit(max_work)
+    rings = len(runs) * (2 * length - 3)
+    need = rings * ring_work(length, acc, vmax)
+    check_work(need, f"{len(runs)} loops", limit, option="max_work")
     jobs: list[Job] = [(frac(acc), frac(vmax), length, protocol, s) for s in runs]
     loops = sweep(loop, jobs, scheduler, label="hysteresis")
     return {

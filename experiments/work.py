@@ -1,16 +1,11 @@
-"""The work limit of the experiments: each run's estimate in site-steps and its refusal,
-before it starts, beyond --max-work.  Library code (fd, hysteresis, atlas) and the command
-line share it; only the standard library and the spec are imported."""
+"""The work estimates of the experiments in site-steps and their refusal, before they start,
+beyond --max-work (default ``spec.limits.COMMAND_MAX_SITE_STEPS``, the refusal
+``spec.limits.refuse_work``, as for every command).  Library code (fd, hysteresis, atlas)
+and the command line share it; only the standard library and the spec are imported."""
 
 from __future__ import annotations
 
 from typing import Any
-
-from blank_traffic.spec import ModelError
-
-#: Default of --max-work: estimated site-steps (sites x steps, summed over the rings) an
-#: experiment may take before it is refused unstarted (minutes compiled).
-MAX_WORK = 10**12
 
 
 def ring_work(length: int, a: Any, v: Any) -> int:
@@ -19,17 +14,23 @@ def ring_work(length: int, a: Any, v: Any) -> int:
     return length * (length + -(-v // a))
 
 
-def check_work(need: int, what: str, limit: int, at_least: bool = False) -> None:
+def check_work(
+    need: int, what: str, limit: int, at_least: bool = False, option: str = "--max-work"
+) -> None:
     """The refusal of a run estimated at ``need`` (``at_least``: at least ``need``)
-    site-steps beyond ``--max-work``."""
-    from blank_traffic.spec.limits import count_text
+    site-steps beyond ``limit``, the value of ``option`` (``spec.limits.refuse_work``)."""
+    from blank_traffic.spec import limits
 
-    if need > limit:
-        raise ModelError(
-            f"{what} is estimated at {'over ' if at_least else ''}{count_text(need)} "
-            "site-steps, more than --max-work "
-            f"{count_text(limit)}; ask for less, or pass a larger --max-work"
-        )
+    limits.refuse_work(need, what, limit, option=option, at_least=at_least)
+
+
+def work_limit(max_work: object) -> int:
+    """``max_work`` of a library call, a whole number >= 1; None: the default of every
+    command's --max-work, ``spec.limits.COMMAND_MAX_SITE_STEPS``."""
+    from blank_traffic.spec.limits import COMMAND_MAX_SITE_STEPS
+    from blank_traffic.spec.params import whole
+
+    return COMMAND_MAX_SITE_STEPS if max_work is None else whole(max_work, "max_work", least=1)
 
 
 def atlas_work(a: Any, v: Any, max_length: int, limit: int) -> int:

@@ -18,9 +18,10 @@ most [v] per step (positions stay unwrapped so that ``travel`` is a difference).
 compiled kernels compute [x / q] as (x m) >> k, exact for 0 <= x <= v q; when m v q
 would leave int64 they divide instead.
 
-Work limits (``state.MAX_WORK``, about a minute compiled): ``run`` and ``batch_run`` refuse
-more particle updates than ``max_work=`` before the first step; the period search stops at
-its cap, and early when ceil(v/a) alone exceeds it (``state.QUICK_WORK``).
+Work limits (``spec.limits.ENGINE_MAX_WORK``, about a minute compiled): ``run`` and
+``batch_run`` refuse more particle updates than ``max_work=`` before the first step; the
+period search stops at its cap, and early when ceil(v/a) alone exceeds it
+(``spec.limits.ENGINE_QUICK_WORK``).
 
 ``Ring.time_average_velocity`` uses Brent's cycle detection on the configuration up to
 rotation of the ring (two states in memory; a rotation-invariant fingerprint per step,

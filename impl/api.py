@@ -37,8 +37,8 @@ def run(
     max_work: int | None = None,
 ) -> Config:
     """T^steps x (e:maps): the final configuration of ``spec.orbit(x, a, v, steps, boundary)``.
-    More than ``max_work`` particle updates (default impl ``MAX_WORK``, see ``Chain.run``)
-    is refused before the first step."""
+    More than ``max_work`` particle updates (default ``spec.limits.ENGINE_MAX_WORK``, see
+    ``Chain.run``) is refused before the first step."""
     check_steps(steps)
     return state(x, a, v, boundary, backend).run(steps, max_work=max_work).to_config()
 
@@ -65,7 +65,8 @@ def time_average_velocity(
 ) -> Fraction:
     """lim L(x, i, t)/t on a ring (Lemma 2.2), as ``spec.time_average_velocity``; the
     search for the period is capped as ``Ring.time_average_velocity`` says (by default
-    impl ``MAX_WORK``, and ``QUICK_WORK`` when ceil(v/a) alone exceeds that cap)."""
+    ``spec.limits.ENGINE_MAX_WORK``, and ``ENGINE_QUICK_WORK`` when ceil(v/a) alone exceeds
+    that cap)."""
     ring = Ring.from_config(x, a, v, backend=backend)
     if not ring.n_particles:
         raise ModelError("the ring has no particles; the time average velocity needs one")

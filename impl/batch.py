@@ -92,8 +92,8 @@ def batch_run(
 
     ``check=False`` skips the admissibility check (e:adm-pos) of the input, for searches
     that only feed rows T produced; an inadmissible row then gives no defined result.
-    A run of more than ``max_work`` updates, steps x (B L + STEP_COST) (default impl
-    ``MAX_WORK``, about a minute compiled), is refused before the first step.
+    A run of more than ``max_work`` updates, steps x (B L + STEP_COST) (default
+    ``spec.limits.ENGINE_MAX_WORK``, about a minute compiled), is refused before the first step.
     """
     units = batch_units(p, q, vq)
     count = check_steps(steps)

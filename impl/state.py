@@ -14,7 +14,13 @@ from typing import NamedTuple, TypeVar
 
 import numpy as np
 from blank_traffic.spec import HOLE, ClaimViolation, Config, ModelError, positive
-from blank_traffic.spec.limits import check_memory, check_work, count_text
+from blank_traffic.spec.limits import (
+    ENGINE_MAX_WORK,
+    ENGINE_QUICK_WORK,
+    check_memory,
+    check_work,
+    count_text,
+)
 from blank_traffic.spec.model import (
     ENTRY_BYTES,
     check_admissible,
@@ -36,19 +42,13 @@ S = TypeVar("S", bound="Chain")
 CHUNK_WORK = 2 * 10**7
 CHUNK_STEPS = 2**16
 
-#: Work a call spends by default, in particle updates with STEP_COST more for each step
-#: (about a minute compiled): ``run`` and ``batch_run`` refuse more before they start
-#: (``max_work=`` lifts it), ``Ring.time_average_velocity`` stops looking for the period
-#: there (``max_steps=`` lifts it).
-MAX_WORK = 10**11
+#: What a step costs beyond its particles, in the particle updates of the engine's work
+#: limit (``spec.limits.ENGINE_MAX_WORK``, ``ENGINE_QUICK_WORK``).
 STEP_COST = 64
 #: What a step of the numpy kernels' period search costs beyond its particles, in the same
 #: units (a Python loop step of 50-300 microseconds; the compiled one does 10^9 updates a
 #: second), so that the default search takes about as long with either backend.
 NUMPY_STEP_COST = 10**5
-#: Work a default period search spends before it is refused when the transient it
-#: expects (ceil(v/a) steps from rest) is beyond its cap (well under a second).
-QUICK_WORK = 5 * 10**7
 
 _NONE = np.empty(0, np.int64)
 
@@ -197,7 +197,8 @@ class Chain:
         step (``space_average_velocity_per_step``, ``jams_per_step``): 16 bytes a step,
         refused before the first step beyond ``max_memory`` (default spec MAX_MEMORY).
         A run of more than ``max_work`` particle updates, steps x (N + STEP_COST)
-        (default ``MAX_WORK``, about a minute compiled), is refused before the first step.
+        (default ``spec.limits.ENGINE_MAX_WORK``, about a minute compiled), is refused
+        before the first step.
 
         The kernel runs in chunks of about ``CHUNK_WORK`` particle updates, so Ctrl-C
         (KeyboardInterrupt) is raised within a fraction of a second; the state is then
@@ -327,10 +328,10 @@ class Ring(Chain):
         one (Lemma 2.2): the limit follows from the period alone, and the differential
         tests hold it equal to the spec's, which does compare them.  The search is capped
         so that neither a position nor the running total D <= N p [v] leaves int64, and by
-        default to ``MAX_WORK`` particle updates (a tiny a makes the transient long; pass
+        default to ``ENGINE_MAX_WORK`` particle updates (a tiny a makes the transient long; pass
         ``max_steps`` to search further).  When ceil(v/a), the steps a particle at rest
         needs to reach v, alone exceeds that default cap, the default search stops after
-        ``QUICK_WORK`` (well under a second) and the refusal says why.
+        ``ENGINE_QUICK_WORK`` (well under a second) and the refusal says why.
         """
         period, total, _, _ = self._period(max_steps)
         return Fraction(total, self.n_particles * period)
@@ -339,9 +340,9 @@ class Ring(Chain):
         return self.n_particles + (NUMPY_STEP_COST if self.kernels.name == "numpy" else STEP_COST)
 
     def default_steps(self) -> int:
-        """The search's default cap: ``MAX_WORK`` particle updates, a step costing
+        """The search's default cap: ``ENGINE_MAX_WORK`` particle updates, a step costing
         N + ``STEP_COST`` (N + ``NUMPY_STEP_COST`` with the numpy kernels)."""
-        return max(1, MAX_WORK // self._step_cost())
+        return max(1, ENGINE_MAX_WORK // self._step_cost())
 
     def rest_steps(self) -> int:
         """ceil(v / a): the steps a particle at rest needs to reach v, the order of the
@@ -359,7 +360,7 @@ class Ring(Chain):
         if max_steps is None:
             default = self.default_steps()
             if self.rest_steps() > default:  # not expected to repeat within the cap
-                default = min(default, max(1, QUICK_WORK // self._step_cost()))
+                default = min(default, max(1, ENGINE_QUICK_WORK // self._step_cost()))
             return min(default, limit)
         return min(check_whole(max_steps, "max_steps", least=1), limit)
 
@@ -403,7 +404,7 @@ class Ring(Chain):
             cost = self._step_cost() - self.n_particles
             raise ModelError(
                 f"max_steps: the orbit did not repeat within {cap} steps (default "
-                f"impl MAX_WORK // (N + {cost}) = {default}){slow}; pass a larger max_steps"
+                f"ENGINE_MAX_WORK // (N + {cost}) = {default}){slow}; pass a larger max_steps"
             )
         # the sites are the same set shifted by s, so D = N s (mod L)
         if (int(total) - self.n_particles * int(shift)) % self.length:
@@ -512,14 +513,14 @@ def quick_particles(
 
 def check_run_work(steps: int, per_step: int, what: str, max_work: object = None) -> None:
     """Refuse ``steps`` steps costing ``per_step`` particle updates each beyond
-    ``max_work`` (default ``MAX_WORK``), before the first step (spec.limits.check_work)."""
+    ``max_work`` (default ``ENGINE_MAX_WORK``), before the first step (spec.limits.check_work)."""
     check_work(
         steps * per_step,
         f"{what}: {count_text(steps)} steps",
         max_work,
-        default=MAX_WORK,
+        default=ENGINE_MAX_WORK,
         unit="particle updates",
-        where="impl MAX_WORK",
+        where="ENGINE_MAX_WORK",
     )
 
 

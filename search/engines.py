@@ -45,10 +45,6 @@ class Budget:
         return self.seconds is not None and time.monotonic() - self.start >= self.seconds
 
 
-#: The default of ``--max-work`` for ``search``: estimated site-steps, as for simulate.
-MAX_WORK = 10**10
-
-
 def instance_key(inst: Instance) -> tuple[Any, ...]:
     """The order of minimal counterexamples: fewest sites, fewest particles, lexicographic
     (a hole, -1, before every velocity), then a, v, boundary and jam."""
@@ -421,8 +417,9 @@ def run(
     Refused before any work (ModelError): an engine the claim does not have, parameters
     outside its hypotheses, a budget that is not a positive finite number of seconds, a
     seed or example count that is not a whole number, and a search estimated at more than
-    ``max_work`` site-steps (``search_work``; default ``MAX_WORK``).  The budget ends the
-    search wherever it is, inside a claim too (``search.user.watchdog``): then ``unknown``."""
+    ``max_work`` site-steps (``search_work``; default ``spec.limits.COMMAND_MAX_SITE_STEPS``,
+    the default of every command's --max-work).  The budget ends the search wherever it is,
+    inside a claim too (``search.user.watchdog``): then ``unknown``."""
     if engine not in ENGINES:
         raise ModelError(f"--engine must be one of {', '.join(ENGINES)}, got {engine!r}")
     if engine not in claim.engines:
@@ -546,21 +543,23 @@ def check_search_work(
     scheduler: str | None = None,
 ) -> None:
     """Refuse, before it starts, a search estimated at more than ``max_work`` (default
-    ``MAX_WORK``) site-steps."""
-    from blank_traffic.spec.limits import count_text
+    ``spec.limits.COMMAND_MAX_SITE_STEPS``) site-steps (``spec.limits.refuse_work``)."""
+    from blank_traffic.spec import limits
     from blank_traffic.spec.params import whole
 
-    limit = MAX_WORK if max_work is None else whole(max_work, "--max-work", least=1)
+    limit = (
+        limits.COMMAND_MAX_SITE_STEPS
+        if max_work is None
+        else whole(max_work, "--max-work", least=1)
+    )
     need = search_work(claim, engine, sites, avals, vvals, examples, limit, scheduler)
-    if need > limit:
-        raise ModelError(
-            f"search {claim.id} --engine {engine} up to {sites} sites is estimated at "
-            f"{'over ' if engine == 'exhaustive' else ''}{count_text(need)} site-steps "
-            f"(each instance of L sites counted as L (L + ceil(v/a)), a prefix walked by "
-            f"shared suffixes as L + ceil(v/a)), more than --max-work "
-            f"{count_text(limit)}; ask for less (--max-sites, --a, --v), or pass a larger "
-            "--max-work"
-        )
+    limits.refuse_work(
+        need,
+        f"search {claim.id} --engine {engine} up to {sites} sites",
+        limit,
+        hint="ask for less (--max-sites, --a, --v)",
+        at_least=engine == "exhaustive",
+    )
 
 
 def first_engine(claim: Claim) -> str:

@@ -28,7 +28,7 @@ from .jams import (
     w,
     weight,
 )
-from .limits import MAX_MEMORY, MAX_WORK
+from .limits import MAX_MEMORY
 from .model import accelerate, check_admissible, is_admissible, orbit, sigma, step
 from .notation import HOLE, Config, Particles, parse, parse_signed, render, render_signed
 from .params import positive, to_fraction
@@ -38,7 +38,6 @@ __all__ = [
     "BASIN_CONDITIONS",
     "HOLE",
     "MAX_MEMORY",
-    "MAX_WORK",
     "READINGS",
     "RULES",
     "Rules",

@@ -9,7 +9,14 @@ from math import floor, gcd
 
 from .errors import ClaimViolation, ModelError
 from .jams import count_particles, w
-from .limits import MAX_MEMORY, MAX_WORK, QUICK_WORK, check_memory, check_work, count_text
+from .limits import (
+    MAX_MEMORY,
+    SPEC_MAX_UPDATES,
+    SPEC_QUICK_UPDATES,
+    check_memory,
+    check_work,
+    count_text,
+)
 from .model import (
     as_config,
     check_admissible,
@@ -47,7 +54,7 @@ def travel(
 
     Each particle moves by the integer part of its own velocity ((e:maps), sigma), so its
     distance is the sum of those parts along the orbit.  The run costs ``steps`` x L site
-    updates; beyond ``max_work`` (default ``limits.MAX_WORK``, a few seconds of spec time)
+    updates; beyond ``max_work`` (default ``limits.SPEC_MAX_UPDATES``, a few seconds of spec time)
     it is refused before the first step, with the estimate.
     """
     check_boundary(boundary)
@@ -100,7 +107,7 @@ def time_average_velocity(
     stood; after K = N / gcd(N, r) periods every particle has covered K r L / N sites.
 
     Every visited state is kept until one repeats, at most ``max_steps`` of them (default
-    ``limits.MAX_WORK // L``, and no more than ``limits.MAX_MEMORY`` holds); a ModelError
+    ``limits.SPEC_MAX_UPDATES // L``, and no more than ``limits.MAX_MEMORY`` holds); a ModelError
     says so when the orbit has not repeated by then.  With an explicit ``max_steps``
     keeping them must fit in ``max_memory`` bytes (default ``limits.MAX_MEMORY``),
     checked before the first step.
@@ -108,7 +115,7 @@ def time_average_velocity(
     The search costs about L site updates a step, and its length grows with the
     denominator of a: a particle at rest needs ceil(v / a) steps to reach v, so a ring
     that starts from rest has a transient of that order.  When ceil(v / a) alone exceeds
-    the default cap, the default search stops after ``limits.QUICK_WORK`` site updates
+    the default cap, the default search stops after ``limits.SPEC_QUICK_UPDATES`` site updates
     (well under a second) instead of spending the whole cap on an orbit that is not
     expected to repeat within it, and the refusal says so; pass ``max_steps`` to search
     as far as it needs.  (The paper's examples, a = 1/2 on rings of a few dozen sites,
@@ -122,10 +129,10 @@ def time_average_velocity(
     per_state = state_bytes(state) + 100  # the tuple and its dict entry
     rest = -(-vmax // acc)  # ceil(v / a): the steps from rest to v
     if max_steps is None:  # by default the cap also keeps the table within MAX_MEMORY
-        default = max(1, min(MAX_WORK // len(state), MAX_MEMORY // per_state))
-        cap = default if rest <= default else min(default, max(1, QUICK_WORK // len(state)))
+        default = max(1, min(SPEC_MAX_UPDATES // len(state), MAX_MEMORY // per_state))
+        cap = default if rest <= default else min(default, max(1, SPEC_QUICK_UPDATES // len(state)))
     else:
-        default = max(1, MAX_WORK // len(state))
+        default = max(1, SPEC_MAX_UPDATES // len(state))
         cap = whole(max_steps, "max_steps", least=1)
         check_memory(cap * per_state, f"time_average_velocity: {cap} states", max_memory)
     seen: dict[Config, int] = {}
@@ -140,7 +147,7 @@ def time_average_velocity(
             )
             raise ModelError(
                 f"max_steps: the orbit did not repeat within {cap} steps (default "
-                f"spec.MAX_WORK // L = {default}){slow}; pass a larger max_steps"
+                f"SPEC_MAX_UPDATES // L = {default}){slow}; pass a larger max_steps"
             )
         seen[state] = t
         state = step_unchecked(state, acc, vmax, "ring")

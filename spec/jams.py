@@ -13,7 +13,7 @@ from fractions import Fraction
 from math import ceil
 
 from .errors import ModelError
-from .limits import MAX_WORK
+from .limits import SPEC_MAX_UPDATES
 from .model import (
     as_config,
     check_admissible,
@@ -194,13 +194,13 @@ def within_work(
     history: Iterator[tuple[Config, JamSegment]], size: int, bound: int
 ) -> Iterator[tuple[Config, JamSegment]]:
     """``history`` (of a jam that ends within ``bound`` steps, the proven bound), refused
-    with a ModelError once it has cost ``limits.MAX_WORK`` site updates: for a tiny a the
+    with a ModelError once it has cost ``limits.SPEC_MAX_UPDATES`` site updates: for a tiny a the
     bound w (m + 1) is huge, and so may be the life-time."""
-    cap = max(1, MAX_WORK // max(1, size))
+    cap = max(1, SPEC_MAX_UPDATES // max(1, size))
     for t, pair in enumerate(history):
         if t > cap:
             raise ModelError(
-                f"horizon: J(t) is still alive after {cap} steps (spec.MAX_WORK // L) and may "
+                f"horizon: J(t) is still alive after {cap} steps (SPEC_MAX_UPDATES // L) and may "
                 f"live up to w (m + 1) = {bound}; pass horizon= to follow it that far"
             )
         yield pair

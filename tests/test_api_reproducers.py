@@ -256,9 +256,9 @@ def test_orbit_beyond_memory_is_refused_with_the_estimate() -> None:
 
 def test_spec_time_average_velocity_has_a_default_cap(monkeypatch: pytest.MonkeyPatch) -> None:
     """a = 10^-9: the lone particle needs 10^9 steps to reach velocity 1; by default the
-    spec gives up after MAX_WORK // L steps with a message saying how to go on."""
-    assert spec.MAX_WORK == limits.MAX_WORK and 0 < spec.MAX_WORK < 10**9
-    monkeypatch.setattr(averages, "MAX_WORK", 2000)  # keep the test short
+    spec gives up after SPEC_MAX_UPDATES // L steps with a message saying how to go on."""
+    assert not hasattr(spec, "MAX_WORK") and 0 < limits.SPEC_MAX_UPDATES < 10**9
+    monkeypatch.setattr(averages, "SPEC_MAX_UPDATES", 2000)  # keep the test short
     x, a = spec.parse("0.", 1), Fraction(1, 10**9)
     refused(lambda: spec.time_average_velocity(x, a), "max_steps:", "within 1000 steps")
     refused(lambda: spec.time_average_velocity(x, a, max_steps=10), "within 10 steps")
@@ -268,7 +268,7 @@ def test_spec_time_average_velocity_has_a_default_cap(monkeypatch: pytest.Monkey
 
 
 def test_impl_time_average_velocity_has_a_default_cap(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(impl_state, "MAX_WORK", 65 * 1000)  # 1000 steps for one particle
+    monkeypatch.setattr(impl_state, "ENGINE_MAX_WORK", 65 * 1000)  # 1000 steps for one particle
     x, a = spec.parse("0.", 1), Fraction(1, 10**9)
     refused(lambda: impl.time_average_velocity(x, a), "max_steps:", "within 1000 steps")
     refused(lambda: impl.Ring.from_config(x, a).time_average_velocity(), "within 1000 steps")
@@ -304,8 +304,8 @@ def test_impl_run_stops_at_ctrl_c() -> None:
 
 def test_lifetime_with_the_default_horizon_has_a_work_cap(monkeypatch: pytest.MonkeyPatch) -> None:
     """a = 10^-9: the proven bound w (m + 1) is 10^9 steps, and the jam `0` lives that
-    long; by default the spec stops after MAX_WORK // L steps and says how to go on."""
-    monkeypatch.setattr(importlib.import_module("blank_traffic.spec.jams"), "MAX_WORK", 50)
+    long; by default the spec stops after SPEC_MAX_UPDATES // L steps and says how to go on."""
+    monkeypatch.setattr(importlib.import_module("blank_traffic.spec.jams"), "SPEC_MAX_UPDATES", 50)
     a = Fraction(1, 10**9)
     x = spec.parse("0", a)
     refused(lambda: spec.lifetime(x, 0, 0, a), "horizon: J(t) is still alive after 50 steps")

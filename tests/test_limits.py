@@ -61,7 +61,7 @@ def test_travel_refuses_more_work_than_max_work_before_the_first_step() -> None:
     message = refused(
         lambda: spec.travel(X, HALF, 1, 2**63), "travel: 9223372036854775808 steps of 8 sites"
     )
-    assert "7.38e+19 site updates" in message and "spec.MAX_WORK" in message
+    assert "7.38e+19 site updates" in message and "(SPEC_MAX_UPDATES)" in message
     assert "max_work=" in message
     refused(
         lambda: spec.travel(X, HALF, 1, 10**5000), "integer of about 5001 digits", "about 10^500"
@@ -71,8 +71,8 @@ def test_travel_refuses_more_work_than_max_work_before_the_first_step() -> None:
 
 
 def test_travel_limit_can_be_lifted() -> None:
-    steps = limits.MAX_WORK // len(X) + 1  # just beyond the default
-    refused(lambda: spec.travel(X, HALF, 1, steps), "spec.MAX_WORK")
+    steps = limits.SPEC_MAX_UPDATES // len(X) + 1  # just beyond the default
+    refused(lambda: spec.travel(X, HALF, 1, steps), "(SPEC_MAX_UPDATES)")
     assert spec.travel(X, HALF, 1, 10, max_work=80) == spec.travel(X, HALF, 1, 10)
     # impl.Ring agrees with the lifted spec run (the long run itself is impl's)
     lifted = spec.travel(X, HALF, 1, 3000, max_work=8 * 3000)
@@ -92,7 +92,7 @@ def test_messages_survive_integers_too_large_to_print() -> None:
 
 def test_run_refuses_more_work_than_max_work() -> None:
     message = refused(
-        lambda: impl.run(X, HALF, 1, 10**12), "run: 1e+12 steps", "impl MAX_WORK", "max_work="
+        lambda: impl.run(X, HALF, 1, 10**12), "run: 1e+12 steps", "(ENGINE_MAX_WORK)", "max_work="
     )
     assert f"{(4 + impl_state.STEP_COST) * 10**12:.3g} particle updates" in message
     refused(
@@ -111,7 +111,7 @@ def test_batch_run_refuses_more_work_than_max_work_and_can_be_lifted() -> None:
     message = refused(
         lambda: impl.batch_run(batch, units.p, units.q, units.vq, 2**63), "batch_run:", "max_work="
     )
-    assert "particle updates" in message and "impl MAX_WORK" in message
+    assert "particle updates" in message and "(ENGINE_MAX_WORK)" in message
     per_step = batch.size + impl_state.STEP_COST
     refused(lambda: impl.batch_run(batch, 1, 2, 2, 5, max_work=5 * per_step - 1), "(max_work)")
     out = impl.batch_run(batch, 1, 2, 2, 5, max_work=5 * per_step)
@@ -122,14 +122,14 @@ def test_batch_run_refuses_more_work_than_max_work_and_can_be_lifted() -> None:
 
 
 def test_spec_time_average_velocity_refuses_a_tiny_a_after_the_quick_budget() -> None:
-    """ceil(v/a) = 10^6 steps from rest, beyond the default cap MAX_WORK // L: the search
-    stops after QUICK_WORK // L steps and says why."""
+    """ceil(v/a) = 10^6 steps from rest, beyond the default cap SPEC_MAX_UPDATES // L: the search
+    stops after SPEC_QUICK_UPDATES // L steps and says why."""
     x = spec.parse("0.0.", 1)
-    quick = limits.QUICK_WORK // 4
+    quick = limits.SPEC_QUICK_UPDATES // 4
     message = refused(
         lambda: spec.time_average_velocity(x, Fraction(1, 10**6)),
         f"within {quick} steps",
-        f"spec.MAX_WORK // L = {limits.MAX_WORK // 4}",
+        f"SPEC_MAX_UPDATES // L = {limits.SPEC_MAX_UPDATES // 4}",
         "ceil(v/a) = 1e+06 steps",
         "pass a larger max_steps",
     )
@@ -139,8 +139,8 @@ def test_spec_time_average_velocity_refuses_a_tiny_a_after_the_quick_budget() ->
 def test_spec_quick_budget_applies_only_beyond_the_default_cap(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
-    monkeypatch.setattr(averages, "MAX_WORK", 400)  # a default cap of 100 steps at L = 4
-    monkeypatch.setattr(averages, "QUICK_WORK", 40)  # 10 steps
+    monkeypatch.setattr(averages, "SPEC_MAX_UPDATES", 400)  # a default cap of 100 steps at L = 4
+    monkeypatch.setattr(averages, "SPEC_QUICK_UPDATES", 40)  # 10 steps
     x = spec.parse("0.0.", 1)
     refused(lambda: spec.time_average_velocity(x, Fraction(1, 200)), "within 10 steps", "= 200")
     # lifted: an explicit max_steps searches as far as it says
@@ -157,13 +157,13 @@ def test_impl_time_average_velocity_refuses_a_tiny_a_after_the_quick_budget(back
     x = spec.parse("0.0.", 1)
     ring = impl.Ring.from_config(x, Fraction(1, 10**12), backend=backend)
     cost = impl_state.NUMPY_STEP_COST if backend == "numpy" else impl_state.STEP_COST
-    quick = impl_state.QUICK_WORK // (2 + cost)
+    quick = limits.ENGINE_QUICK_WORK // (2 + cost)
     refused(ring.time_average_velocity, f"within {quick} steps", "ceil(v/a) = 1e+12", "max_steps")
 
 
 def test_impl_quick_budget_can_be_lifted(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(impl_state, "MAX_WORK", 66 * 100)  # 100 steps for two particles
-    monkeypatch.setattr(impl_state, "QUICK_WORK", 66 * 10)
+    monkeypatch.setattr(impl_state, "ENGINE_MAX_WORK", 66 * 100)  # 100 steps for two particles
+    monkeypatch.setattr(impl_state, "ENGINE_QUICK_WORK", 66 * 10)
     x, a = spec.parse("0.0.", 1), Fraction(1, 200)
     ring = impl.Ring.from_config(x, a, backend="numba" if "numba" in impl.available() else "numpy")
     if ring.kernels.name == "numba":

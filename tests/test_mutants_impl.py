@@ -4,7 +4,7 @@ A fast, deterministic differential test of impl against the spec (the oracle) on
 table of small admissible configurations (seeded, no Hypothesis, so every mutant sees
 the same inputs), plus the engine's own contracts (units, the cycle, the batch) and its
 exact error messages (docs/DESIGN.md, Errors).  Limits and chunk sizes that bind only on
-huge inputs (MAX_WORK, QUICK_WORK, CHUNK_WORK) are checked with the module constant
+huge inputs (ENGINE_MAX_WORK, ENGINE_QUICK_WORK, CHUNK_WORK) are checked with the module constant
 monkeypatched small, and kernel calls are watched through a wrapped ``kernels``; the
 period search's checkpoint is checked on orbits worked out by hand.
 ``make mutation TARGET=impl`` runs this module with tests/test_impl_errors.py: each mutant
@@ -233,7 +233,7 @@ def test_search_cap_and_its_message(backend: str) -> None:
     with pytest.raises(ModelError) as err:
         ring.time_average_velocity(max_steps=5)
     assert str(err.value) == (
-        "max_steps: the orbit did not repeat within 5 steps (default impl MAX_WORK // "
+        "max_steps: the orbit did not repeat within 5 steps (default ENGINE_MAX_WORK // "
         f"(N + {cost}) = {10**11 // (1 + cost)}); pass a larger max_steps"
     )
     # a = 1/7: velocity 1 after 7 steps, then the same state one site on after one step
@@ -967,7 +967,7 @@ def test_api_default_v_is_one() -> None:
 
 def test_run_work_limit_messages() -> None:
     """A run costs steps x (N + STEP_COST) particle updates (STEP_COST = 64; B L + 64 a
-    step for a batch), refused above max_work (default impl MAX_WORK = 10^11) before the
+    step for a batch), refused above max_work (default ENGINE_MAX_WORK = 10^11) before the
     first step, in the words of spec.limits.check_work."""
     x = (F(0), H)
     # one particle: 2 steps cost 2 (1 + 64) = 130 updates
@@ -983,7 +983,7 @@ def test_run_work_limit_messages() -> None:
     # the default: 10^10 steps of one particle cost 6.5 10^11 > 10^11
     assert message_of(lambda: ring.run(10**10)) == (
         "run: 1e+10 steps would take about 6.5e+11 particle updates, more than the limit of "
-        "1e+11 (impl MAX_WORK); ask for less, or pass max_work= to lift the limit"
+        "1e+11 (ENGINE_MAX_WORK); ask for less, or pass max_work= to lift the limit"
     )
     # a batch of B L = 2 entries: 3 steps cost 3 (2 + 64) = 198
     batch = np.array([[0, -1]])
@@ -1028,17 +1028,17 @@ def test_search_cap_checks_max_steps_itself() -> None:
 
 def test_quick_search_and_its_message() -> None:
     """a = 10^-6 (q = 10^6): ceil(v/a) = 10^6 steps from rest exceed the numpy default cap
-    10^11 // (1 + 10^5) = 999990, so the default search stops after QUICK_WORK // (1 + 10^5)
+    10^11 // (1 + 10^5) = 999990, so the default search stops after ENGINE_QUICK_WORK // (1 + 10^5)
     = 5 10^7 // 100001 = 499 steps and says why (velocities k 10^-6 never repeat that
     soon); a max_steps given is the cap, with no such explanation."""
     ring = impl.Ring.from_arrays([0], [0], 4, F(1, 10**6), 1, backend="numpy")
     assert message_of(ring.time_average_velocity) == (
-        "max_steps: the orbit did not repeat within 499 steps (default impl MAX_WORK // "
+        "max_steps: the orbit did not repeat within 499 steps (default ENGINE_MAX_WORK // "
         "(N + 100000) = 999990); at a = 1/1000000 a particle needs ceil(v/a) = 1e+06 steps "
         "to reach v from rest, more than the default cap; pass a larger max_steps"
     )
     assert message_of(lambda: ring.cycle(max_steps=5)) == (
-        "max_steps: the orbit did not repeat within 5 steps (default impl MAX_WORK // "
+        "max_steps: the orbit did not repeat within 5 steps (default ENGINE_MAX_WORK // "
         "(N + 100000) = 999990); pass a larger max_steps"
     )
     assert ring.time == 0 and ring.to_config() == (F(0), H, H, H)
@@ -1048,27 +1048,27 @@ def test_quick_search_and_its_message() -> None:
 def test_quick_search_starts_beyond_the_default_cap(
     backend: str, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    """MAX_WORK set to 10 steps of one particle and QUICK_WORK to 3: a = 1/10 (ceil(v/a) =
-    10, not beyond the cap) keeps the default cap, a = 1/11 gets the quick one.  From rest a
-    particle reaches velocity 1 after 1/a steps (the transient), then moves a site a step
+    """ENGINE_MAX_WORK set to 10 steps of one particle and ENGINE_QUICK_WORK to 3: a = 1/10
+    (ceil(v/a) = 10, not beyond the cap) keeps the default cap, a = 1/11 gets the quick
+    one.  From rest a particle reaches velocity 1 after 1/a steps (the transient), then moves a site a step
     (period 1, shift 1, D = 1); Brent's search sees that only with its hare at step 16
     (tortoise 15; the one at step 7 was not periodic), checkpoint b = 7."""
     import sys
 
     module = sys.modules["blank_traffic.impl.state"]
     cost = 1 + (10**5 if backend == "numpy" else 64)  # a step of one particle
-    monkeypatch.setattr(module, "MAX_WORK", 10 * cost)
-    monkeypatch.setattr(module, "QUICK_WORK", 3 * cost)
+    monkeypatch.setattr(module, "ENGINE_MAX_WORK", 10 * cost)
+    monkeypatch.setattr(module, "ENGINE_QUICK_WORK", 3 * cost)
     at_cap = impl.Ring.from_arrays([0], [0], 20, "1/10", backend=backend)
     assert at_cap.default_steps() == 10 and at_cap._search_cap(None) == 10
     assert message_of(at_cap.time_average_velocity) == (
-        "max_steps: the orbit did not repeat within 10 steps (default impl MAX_WORK // "
+        "max_steps: the orbit did not repeat within 10 steps (default ENGINE_MAX_WORK // "
         f"(N + {cost - 1}) = 10); pass a larger max_steps"
     )
     beyond = impl.Ring.from_arrays([0], [0], 20, "1/11", backend=backend)
     assert beyond._search_cap(None) == 3
     assert message_of(beyond.time_average_velocity) == (
-        "max_steps: the orbit did not repeat within 3 steps (default impl MAX_WORK // "
+        "max_steps: the orbit did not repeat within 3 steps (default ENGINE_MAX_WORK // "
         f"(N + {cost - 1}) = 10); at a = 1/11 a particle needs ceil(v/a) = 11 steps to "
         "reach v from rest, more than the default cap; pass a larger max_steps"
     )
@@ -1077,7 +1077,7 @@ def test_quick_search_starts_beyond_the_default_cap(
     assert beyond.cycle(max_steps=100) == (11, 1, 1, 1, 1)
     assert beyond.time_average_velocity(max_steps=16) == 1
     # the quick search takes one step at least
-    monkeypatch.setattr(module, "QUICK_WORK", 1)
+    monkeypatch.setattr(module, "ENGINE_QUICK_WORK", 1)
     assert beyond._search_cap(None) == 1
 
 

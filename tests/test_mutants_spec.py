@@ -543,7 +543,7 @@ def test_count_and_work_limits() -> None:
     with pytest.raises(ModelError) as err:
         limits.check_work(5, "job", default=4)
     assert str(err.value) == (
-        "job would take about 5 site updates, more than the limit of 4 (spec.MAX_WORK); "
+        "job would take about 5 site updates, more than the limit of 4 (SPEC_MAX_UPDATES); "
         "ask for less, or pass max_work= to lift the limit"
     )
     limits.check_work(1, "job", max_work=1)  # a limit of one unit is a limit
@@ -628,49 +628,49 @@ def one_at_rest() -> spec.Config:
 def test_time_average_velocity_default_caps(monkeypatch: pytest.MonkeyPatch) -> None:
     from blank_traffic.spec import averages
 
-    monkeypatch.setattr(averages, "MAX_WORK", 40)  # default cap MAX_WORK // L = 10
-    monkeypatch.setattr(averages, "QUICK_WORK", 20)  # the quick cap 20 // L = 5
+    monkeypatch.setattr(averages, "SPEC_MAX_UPDATES", 40)  # default cap SPEC_MAX_UPDATES // L = 10
+    monkeypatch.setattr(averages, "SPEC_QUICK_UPDATES", 20)  # the quick cap 20 // L = 5
     # ceil(v/a) = 100 > 10: the quick cap, and the refusal says why
     assert message(lambda: spec.time_average_velocity(one_at_rest(), "1/100")) == (
-        "max_steps: the orbit did not repeat within 5 steps (default spec.MAX_WORK // L = 10)"
+        "max_steps: the orbit did not repeat within 5 steps (default SPEC_MAX_UPDATES // L = 10)"
         "; at a = 1/100 a particle needs ceil(v/a) = 100 steps to reach v from rest, more "
         "than the default cap; pass a larger max_steps"
     )
     # ceil(v/a) = 10 = the default cap: the whole cap; velocity 1 at step 10, the orbit
     # repeats at step 14
     assert message(lambda: spec.time_average_velocity(one_at_rest(), "1/10")) == (
-        "max_steps: the orbit did not repeat within 10 steps (default spec.MAX_WORK // L = "
+        "max_steps: the orbit did not repeat within 10 steps (default SPEC_MAX_UPDATES // L = "
         "10); pass a larger max_steps"
     )
-    monkeypatch.setattr(averages, "QUICK_WORK", 2)  # 2 // L = 0: at least one step
-    assert "within 1 steps (default spec.MAX_WORK // L = 10); at a = 1/100" in message(
+    monkeypatch.setattr(averages, "SPEC_QUICK_UPDATES", 2)  # 2 // L = 0: at least one step
+    assert "within 1 steps (default SPEC_MAX_UPDATES // L = 10); at a = 1/100" in message(
         lambda: spec.time_average_velocity(one_at_rest(), "1/100")
     )
-    monkeypatch.setattr(averages, "MAX_WORK", 4)  # 4 // 8 = 0: at least one step
+    monkeypatch.setattr(averages, "SPEC_MAX_UPDATES", 4)  # 4 // 8 = 0: at least one step
     assert message(lambda: spec.time_average_velocity(X, "1/2")).startswith(
-        "max_steps: the orbit did not repeat within 1 steps (default spec.MAX_WORK // L = 1)"
+        "max_steps: the orbit did not repeat within 1 steps (default SPEC_MAX_UPDATES // L = 1)"
         "; at a = 1/2 a particle needs ceil(v/a) = 2 steps"
     )
     # the table of states within MAX_MEMORY: 308 bytes a state (64 + 32 + 112 + 100)
     per_state = 64 + 8 * 4 + spec.model.ENTRY_BYTES + 100
-    monkeypatch.setattr(averages, "MAX_WORK", 40)
+    monkeypatch.setattr(averages, "SPEC_MAX_UPDATES", 40)
     monkeypatch.setattr(averages, "MAX_MEMORY", 3 * per_state)
-    monkeypatch.setattr(averages, "QUICK_WORK", 10**6)
+    monkeypatch.setattr(averages, "SPEC_QUICK_UPDATES", 10**6)
     assert message(lambda: spec.time_average_velocity(one_at_rest(), "1/100")).startswith(
-        "max_steps: the orbit did not repeat within 3 steps (default spec.MAX_WORK // L = 3)"
+        "max_steps: the orbit did not repeat within 3 steps (default SPEC_MAX_UPDATES // L = 3)"
     )
 
 
 def test_time_average_velocity_explicit_cap(monkeypatch: pytest.MonkeyPatch) -> None:
     from blank_traffic.spec import averages
 
-    monkeypatch.setattr(averages, "MAX_WORK", 44)  # the default shown: 44 // 8 = 5
+    monkeypatch.setattr(averages, "SPEC_MAX_UPDATES", 44)  # the default shown: 44 // 8 = 5
     assert message(lambda: spec.time_average_velocity(X, "1/100", max_steps=3)) == (
-        "max_steps: the orbit did not repeat within 3 steps (default spec.MAX_WORK // L = 5); "
+        "max_steps: the orbit did not repeat within 3 steps (default SPEC_MAX_UPDATES // L = 5); "
         "pass a larger max_steps"
     )
-    monkeypatch.setattr(averages, "MAX_WORK", 4)
-    assert "(default spec.MAX_WORK // L = 1); pass" in message(
+    monkeypatch.setattr(averages, "SPEC_MAX_UPDATES", 4)
+    assert "(default SPEC_MAX_UPDATES // L = 1); pass" in message(
         lambda: spec.time_average_velocity(X, "1/100", max_steps=3)
     )
     assert message(lambda: spec.time_average_velocity(X, "1/2", max_steps=0)) == (
@@ -782,9 +782,9 @@ def test_n_particles_and_basin_by_dynamics_by_hand(monkeypatch: pytest.MonkeyPat
     x = parse("a....00", "1/2")
     assert spec.basin_by_dynamics(x, 5, 6, "1/2") == (5, 6)
     assert spec.basin_by_dynamics(x, 5, 6, "1/2", 2) == (0, 5, 6)
-    monkeypatch.setattr(JAMS, "MAX_WORK", 7)  # cap 7 // 7 = 1 step
+    monkeypatch.setattr(JAMS, "SPEC_MAX_UPDATES", 7)  # cap 7 // 7 = 1 step
     assert message(lambda: spec.basin_by_dynamics(x, 5, 6, "1/2")) == (
-        "horizon: J(t) is still alive after 1 steps (spec.MAX_WORK // L) and may live up to "
+        "horizon: J(t) is still alive after 1 steps (SPEC_MAX_UPDATES // L) and may live up to "
         "w (m + 1) = 14; pass horizon= to follow it that far"
     )
 
@@ -865,18 +865,18 @@ def test_within_work_cap_at_its_boundary(monkeypatch: pytest.MonkeyPatch) -> Non
     # 0, 1/4, 1/2, 3/4 is below 1, so the history is t = 0..3 and tau = 4 = w (m + 1)
     x = (F(0),)
     assert spec.lifetime(x, 0, 0, "1/4") == 4
-    monkeypatch.setattr(JAMS, "MAX_WORK", 3)  # cap 3 // 1 = 3: t = 3 is still allowed
+    monkeypatch.setattr(JAMS, "SPEC_MAX_UPDATES", 3)  # cap 3 // 1 = 3: t = 3 is still allowed
     assert spec.lifetime(x, 0, 0, "1/4") == 4
-    monkeypatch.setattr(JAMS, "MAX_WORK", 2)  # cap 2 // 1 = 2: refused at t = 3
+    monkeypatch.setattr(JAMS, "SPEC_MAX_UPDATES", 2)  # cap 2 // 1 = 2: refused at t = 3
     assert message(lambda: spec.lifetime(x, 0, 0, "1/4")) == (
-        "horizon: J(t) is still alive after 2 steps (spec.MAX_WORK // L) and may live up to "
+        "horizon: J(t) is still alive after 2 steps (SPEC_MAX_UPDATES // L) and may live up to "
         "w (m + 1) = 4; pass horizon= to follow it that far"
     )
     assert spec.lifetime(x, 0, 0, "1/4", horizon=4) == 4  # an explicit horizon is not capped
     # a....00, a = 1/2, L = 7: cap 7 // 7 = 1 step, and the message names the bound 14
-    monkeypatch.setattr(JAMS, "MAX_WORK", 7)
+    monkeypatch.setattr(JAMS, "SPEC_MAX_UPDATES", 7)
     assert message(lambda: spec.lifetime(parse("a....00", "1/2"), 5, 6, "1/2")) == (
-        "horizon: J(t) is still alive after 1 steps (spec.MAX_WORK // L) and may live up to "
+        "horizon: J(t) is still alive after 1 steps (SPEC_MAX_UPDATES // L) and may live up to "
         "w (m + 1) = 14; pass horizon= to follow it that far"
     )
 

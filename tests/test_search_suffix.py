@@ -383,6 +383,7 @@ def test_the_work_estimate_counts_the_walk_on_the_suffix_path() -> None:
     any other layer by its instances (L (L + ceil(v/a)) each); on a cluster the fused kernel
     runs, so the larger estimate holds there."""
     from blank_traffic.search import engines
+    from blank_traffic.spec.limits import COMMAND_MAX_SITE_STEPS
 
     claim = BY_ID["thm-2.1-corrected"]
     grid = grid_of(F(1, 2))
@@ -393,8 +394,8 @@ def test_the_work_estimate_counts_the_walk_on_the_suffix_path() -> None:
     fused = engines.search_work(claim, "exhaustive", 10, half, one, 1, 10**30, "tcp://h:1")
     assert fused == listed > 10 * walk
     # thm-2.1-corrected at 16 sites, a = 1/2 runs under the default; 18 sites needs more
-    assert engines.search_work(claim, "exhaustive", 16, half, one, 1, 10**30) < engines.MAX_WORK
-    assert engines.search_work(claim, "exhaustive", 18, half, one, 1, 10**30) > engines.MAX_WORK
+    work = [engines.search_work(claim, "exhaustive", n, half, one, 1, 10**30) for n in (16, 18)]
+    assert work[0] < COMMAND_MAX_SITE_STEPS < work[1]
 
 
 def test_the_unpruned_walk_pushes_every_prefix_once() -> None:

@@ -29,6 +29,7 @@ from blank_traffic.spec import (
 )
 from blank_traffic.spec import jams as spec_jams
 from blank_traffic.spec import w as spec_w
+from blank_traffic.spec.limits import COMMAND_MAX_SITE_STEPS, refuse_work
 from blank_traffic.spec.notation import tokens as notation_tokens
 from blank_traffic.support.output import (
     PAPER,
@@ -41,8 +42,6 @@ from blank_traffic.support.output import (
 from blank_traffic.support.output import check_outputs as check_files
 from blank_traffic.support.progress import Progress
 
-#: Work limit (sites x steps of a diagram, particles x steps with --random); --max-work lifts it.
-MAX_WORK = 10**10
 #: Seconds a run goes before its progress bar is drawn (blank_traffic.support.progress).
 PROGRESS_DELAY = 1.0
 #: Bytes a site of a parsed configuration takes, for the memory estimate of a diagram.
@@ -188,14 +187,15 @@ def gib(size: int) -> str:
 
 
 def check_budget(
-    work: int, memory: int, args: argparse.Namespace, what: str, unit: str = "site-steps"
+    work: int,
+    memory: int,
+    args: argparse.Namespace,
+    what: str,
+    hint: str = "run fewer steps or sites",
 ) -> None:
-    """Refuse, before it starts, a run beyond --max-work or --max-memory, with the estimate."""
-    if work > args.max_work:
-        raise ModelError(
-            f"{what} is {work:.3g} {unit}, more than --max-work {args.max_work:.3g}; "
-            "run fewer steps or sites, or raise --max-work"
-        )
+    """Refuse, before it starts, a run estimated at more than --max-work site-steps
+    (``spec.limits.refuse_work``) or --max-memory, with the estimate."""
+    refuse_work(work, what, args.max_work, hint=hint)
     limit = default_max_memory() if args.max_memory is None else args.max_memory
     if memory > limit:
         raise ModelError(
@@ -648,14 +648,32 @@ class _Parser(argparse.ArgumentParser):
         return plain(super().format_usage())
 
 
-def add_limits(parser: argparse.ArgumentParser) -> None:
+def power_text(n: int) -> str:
+    """``n`` for a help text: 10^k for a power of ten, else its digits."""
+    k = len(str(n)) - 1
+    return f"10^{k}" if n == 10**k and k > 1 else str(n)
+
+
+def add_max_work(parser: argparse.ArgumentParser, counted: str, default: int | None) -> None:
+    """The --max-work of every command (simulate, search, fd, hysteresis, atlas): one help
+    text, one type, the default ``spec.limits.COMMAND_MAX_SITE_STEPS``; ``counted`` says
+    how the command estimates its site-steps.  ``default`` is the value on the parser
+    (None where the command resolves it later, beside --from)."""
     parser.add_argument(
         "--max-work",
-        type=whole("--max-work"),
-        default=MAX_WORK,
+        type=whole("--max-work", 1),
+        default=default,
         metavar="N",
-        help="refuse runs of more than N site-steps (sites x steps; particles x steps with "
-        "--random) before they start (default 10^10)",
+        help="refuse, before it starts, a run estimated at more than N site-steps "
+        f"({counted}; default {power_text(COMMAND_MAX_SITE_STEPS)})",
+    )
+
+
+def add_limits(parser: argparse.ArgumentParser) -> None:
+    add_max_work(
+        parser,
+        "sites x steps; with --random N L, the L sites x steps",
+        default=COMMAND_MAX_SITE_STEPS,
     )
     parser.add_argument(
         "--max-memory",

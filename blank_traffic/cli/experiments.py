@@ -9,8 +9,9 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from blank_traffic.experiments.work import MAX_WORK, atlas_work, check_work, ring_work
+from blank_traffic.experiments.work import atlas_work, check_work, ring_work
 from blank_traffic.spec import ModelError
+from blank_traffic.spec.limits import COMMAND_MAX_SITE_STEPS
 
 
 def add_outputs(parser: argparse.ArgumentParser, name: str) -> None:
@@ -106,14 +107,12 @@ def count(name: str, least: int = 1) -> Any:
 
 
 def add_work_limit(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument(
-        "--max-work",
-        type=count("--max-work"),
+    from blank_traffic.cli import add_max_work
+
+    add_max_work(
+        parser,
+        "each ring of L sites counted as L (L + ceil(v/a)), its way to the periodic regime",
         default=None,
-        metavar="N",
-        help="refuse, before it starts, a run estimated at more than N site-steps: each ring "
-        "of L sites counted as L (L + ceil(v/a)) site-steps, its way to the periodic regime "
-        "(default 10^12)",
     )
 
 
@@ -127,7 +126,7 @@ FD_DEFAULTS: dict[str, Any] = {
     "starts": "free,jammed,random,perturbed",
     "seeds": 1,
     "seed": 0,
-    "max_work": MAX_WORK,
+    "max_work": COMMAND_MAX_SITE_STEPS,
 }
 DEFAULT_DENSITIES = "0.02:0.98:0.02"
 
@@ -178,7 +177,15 @@ def cmd_fd(args: argparse.Namespace) -> int:
         for rho in densities:
             ring_count(rho, args.length)
         data = fundamental_diagram_experiment(
-            a, v, args.length, densities, starts, args.seeds, args.seed, args.scheduler
+            a,
+            v,
+            args.length,
+            densities,
+            starts,
+            args.seeds,
+            args.seed,
+            args.scheduler,
+            max_work=args.max_work,
         )
     write_outputs(args, data, plot.fd_figure)
     summarize_fd(data)
@@ -242,7 +249,7 @@ HYSTERESIS_DEFAULTS: dict[str, Any] = {
     "protocol": "gentle",
     "seed": 0,
     "seeds": 1,
-    "max_work": MAX_WORK,
+    "max_work": COMMAND_MAX_SITE_STEPS,
 }
 
 
@@ -265,7 +272,9 @@ def cmd_hysteresis(args: argparse.Namespace) -> int:
         need = rings * ring_work(args.length, a, v)
         check_work(need, f"hysteresis: {loops} loops of {2 * args.length - 3} rings", args.max_work)
         seeds = [args.seed + k for k in range(loops)]
-        data = hysteresis_experiment(a, v, args.length, protocol, seeds, args.scheduler)
+        data = hysteresis_experiment(
+            a, v, args.length, protocol, seeds, args.scheduler, max_work=args.max_work
+        )
     write_outputs(args, data, plot.loop_figure)
     p = data["parameters"]
     for lp in data["loops"]:
@@ -311,7 +320,12 @@ def register_hysteresis(parser: argparse.ArgumentParser) -> None:
     parser.set_defaults(run=cmd_hysteresis)
 
 
-ATLAS_DEFAULTS: dict[str, Any] = {"a": "1/2", "v": "2", "max_length": 10, "max_work": MAX_WORK}
+ATLAS_DEFAULTS: dict[str, Any] = {
+    "a": "1/2",
+    "v": "2",
+    "max_length": 10,
+    "max_work": COMMAND_MAX_SITE_STEPS,
+}
 
 
 def cmd_atlas(args: argparse.Namespace) -> int:
@@ -330,7 +344,7 @@ def cmd_atlas(args: argparse.Namespace) -> int:
         need = atlas_work(a, v, args.max_length, args.max_work)
         check_work(need, f"atlas up to {args.max_length} sites", args.max_work, at_least=True)
         check_atlas(a, v, args.max_length)
-        data = atlas_experiment(a, v, args.max_length, args.scheduler)
+        data = atlas_experiment(a, v, args.max_length, args.scheduler, max_work=args.max_work)
     write_outputs(args, data, plot.atlas_figure)
     p = data["parameters"]
     extra = data["beyond_fd"]

@@ -33,6 +33,7 @@ from blank_traffic.search.describe import (
     replay_command,
 )
 from blank_traffic.spec import ModelError, positive
+from blank_traffic.spec.limits import COMMAND_MAX_SITE_STEPS
 
 if TYPE_CHECKING:
     from blank_traffic.search.claims import Claim, Result
@@ -289,13 +290,13 @@ def register(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--seed", type=count("--seed", 0), default=DEFAULT_SEED, help="seed of the random engine"
     )
-    parser.add_argument(
-        "--max-work",
-        type=count("--max-work"),
-        metavar="N",
-        help="refuse, before it starts, a search estimated at more than N site-steps (each "
-        "instance of L sites counted as L (L + ceil(v/a)), a prefix walked by shared "
-        "suffixes as L + ceil(v/a); default 10^10)",
+    from blank_traffic.cli import add_max_work
+
+    add_max_work(
+        parser,
+        "each instance of L sites counted as L (L + ceil(v/a)), a prefix walked by shared "
+        "suffixes as L + ceil(v/a)",
+        default=COMMAND_MAX_SITE_STEPS,
     )
     parser.add_argument(
         "--examples",

@@ -195,11 +195,11 @@ def simulate_random(args: argparse.Namespace, stream: TextIO | None = None) -> i
     if length > MAX_LENGTH:
         raise ModelError(f"--random N L: L = {length} exceeds 2^62, the engine's largest ring")
     check_budget(
-        max(1, n) * steps,
+        length * steps,
         memory_estimate(n, length),
         args,
         f"--random {n} {length} with {steps} steps",
-        "particle-steps",
+        "run fewer steps or a smaller L",
     )
     state = random_state(n, length, a, v, boundary, args.seed)
     stats = run_chunks(state, steps, sys.stderr if stream is None else stream)
