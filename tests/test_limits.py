@@ -4,9 +4,11 @@ the limit, and lifting it lets a small valid run through.  The campaign
 
 from __future__ import annotations
 
+import argparse
 import contextlib
 import io
 import math
+import re
 from collections.abc import Callable
 from fractions import Fraction
 
@@ -230,3 +232,132 @@ def test_experiments_work_limit_can_be_lifted(tmp_path: object) -> None:
     assert code == 2 and "more than --max-work 10" in err
     code, err = cli(["hysteresis", "--length", "4", "--max-work", "1000"])
     assert code == 0, err
+
+
+# --- one work limit for every command (issue 16) --------------------------------------------
+
+COMMANDS = ["simulate", "search", "fd", "hysteresis", "atlas"]
+
+
+def max_work_action(command: str) -> argparse.Action:
+    from blank_traffic.cli import build_parser
+
+    parser = build_parser(command)
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    return next(a for a in sub.choices[command]._actions if "--max-work" in a.option_strings)
+
+
+@pytest.mark.parametrize("command", COMMANDS)
+def test_every_command_has_the_one_max_work_default_and_help(command: str) -> None:
+    """--max-work of every command: default COMMAND_MAX_SITE_STEPS (on the parser, or
+    resolved from the command's defaults where --from must see what was given), the same
+    help, the default shown from the constant."""
+    from blank_traffic.cli import experiments as cli_experiments
+
+    action = max_work_action(command)
+    resolved = {
+        "fd": cli_experiments.FD_DEFAULTS,
+        "hysteresis": cli_experiments.HYSTERESIS_DEFAULTS,
+        "atlas": cli_experiments.ATLAS_DEFAULTS,
+    }
+    if command in resolved:
+        assert action.default is None
+        assert resolved[command]["max_work"] == limits.COMMAND_MAX_SITE_STEPS
+    else:
+        assert action.default == limits.COMMAND_MAX_SITE_STEPS
+    assert limits.COMMAND_MAX_SITE_STEPS == 10**10
+    help_text = action.help or ""
+    assert help_text.startswith("refuse, before it starts, a run estimated at more than N site")
+    assert help_text.endswith("; default 10^10)")
+    assert action.type is not None and action.type("1e12") == 10**12
+
+
+SHAPE = re.compile(
+    r"blank-traffic: error: (?P<what>.+) is estimated at (over )?(?P<need>\S+) site-steps, "
+    r"more than --max-work (?P<limit>\S+); (?P<hint>.+), or pass a larger --max-work\n"
+)
+
+
+@pytest.mark.parametrize(
+    ("argv", "what", "need"),
+    [
+        (["simulate", "01..1.", "--a", "1/2", "--steps", "1e10"], "a diagram of 6 sites", "6e+10"),
+        (["simulate", "--signed", "1 . 0", "--a", "1/2", "--steps", "1e10"], "a signed", "3e+10"),
+        (
+            ["simulate", "--random", "10", "1000000", "--a", "1/2", "--steps", "100000"],
+            "--random 10 1000000 with 100000 steps",
+            "1e+11",  # the ring's L sites x steps, not its 10 particles x steps
+        ),
+        (
+            ["search", "thm-2.1-corrected", "--a", "1/2", "--max-sites", "18"],
+            "search thm-2.1-corrected --engine exhaustive up to 18 sites",
+            "2.37e+10",
+        ),
+        (["fd", "--length", "1000000"], "fd: 196 rings", "1.96e+14"),
+        (["hysteresis", "--length", "100000"], "hysteresis: 1 loops of 199997 rings", "2e+15"),
+        (["atlas", "--max-length", "18"], "atlas up to 18 sites", "1.38e+10"),  # summed to past it
+    ],
+)
+def test_every_command_refuses_beyond_the_default_in_one_shape(
+    argv: list[str], what: str, need: str
+) -> None:
+    code, err = cli(argv)
+    found = SHAPE.fullmatch(err)
+    assert code == 2 and found is not None, err
+    assert found["what"].startswith(what) and found["need"] == need, err
+    assert found["limit"] == "1e+10"
+
+
+@pytest.mark.parametrize(
+    ("argv", "need"),
+    [
+        (["simulate", "01..1.", "--a", "1/2", "--steps", "3"], 24),  # 6 sites x 4 rows
+        (["simulate", "--signed", "1 . 0", "--a", "1/2", "--steps", "3"], 12),
+        (["simulate", "--random", "2", "1000", "--a", "1/2", "--steps", "10"], 10_000),
+        (["search", "thm-2.1-corrected", "--max-sites", "4"], 1866),
+        (["fd", "--length", "6", "--densities", "1/3", "--starts", "free"], 48),  # 6 (6 + 2)
+        (["hysteresis", "--length", "4"], 120),  # 5 rings of 4 (4 + 2)
+        (["atlas", "--a", "1/2", "--v", "2", "--max-length", "3"], 715),
+    ],
+)
+def test_every_command_runs_at_its_estimate_and_refuses_one_below(
+    argv: list[str], need: int
+) -> None:
+    """The estimate is exact here: --max-work NEED - 1 is refused in the one shape with
+    NEED in it, --max-work NEED lets the run through."""
+    code, err = cli([*argv, "--max-work", str(need - 1)])
+    found = SHAPE.fullmatch(err)
+    assert code == 2 and found is not None, err
+    assert found["need"] == str(need) and found["limit"] == str(need - 1), err
+    code, err = cli([*argv, "--max-work", str(need)])
+    assert code == 0, err
+
+
+def test_the_experiments_pass_max_work_to_the_library(monkeypatch: pytest.MonkeyPatch) -> None:
+    """fd, hysteresis and atlas hand --max-work to the library call, which refuses beyond
+    its own max_work= (default COMMAND_MAX_SITE_STEPS): with that default patched below the
+    run's estimate, the command still runs when --max-work allows it."""
+    from blank_traffic.experiments.atlas import atlas_experiment
+    from blank_traffic.experiments.fd import fundamental_diagram_experiment
+    from blank_traffic.experiments.hysteresis import hysteresis_experiment
+
+    monkeypatch.setattr(limits, "COMMAND_MAX_SITE_STEPS", 10)
+    refused(lambda: hysteresis_experiment(HALF, 1, 4, "gentle", [0]), "more than max_work 10")
+    refused(
+        lambda: hysteresis_experiment(HALF, 1, 4, "gentle", [0], max_work=119),
+        "1 loops is estimated at 120 site-steps, more than max_work 119",
+        "pass a larger max_work",
+    )
+    assert hysteresis_experiment(HALF, 1, 4, "gentle", [0], max_work=120)["loops"]
+    third = [Fraction(1, 3)]
+    refused(lambda: fundamental_diagram_experiment(HALF, 1, 6, third, ["free"]), "max_work 10")
+    assert fundamental_diagram_experiment(HALF, 1, 6, third, ["free"], max_work=48)["points"]
+    refused(lambda: atlas_experiment(HALF, 2, 3, max_work=714), "over 715 site-steps")
+    assert atlas_experiment(HALF, 2, 3, max_work=715)["rings"]
+    for argv in (
+        ["hysteresis", "--length", "4", "--max-work", "120"],
+        ["fd", "--length", "6", "--densities", "1/3", "--starts", "free", "--max-work", "48"],
+        ["atlas", "--a", "1/2", "--v", "2", "--max-length", "3", "--max-work", "715"],
+    ):
+        code, err = cli(argv)
+        assert code == 0, (argv, err)

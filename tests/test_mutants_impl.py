@@ -1050,9 +1050,9 @@ def test_quick_search_starts_beyond_the_default_cap(
 ) -> None:
     """ENGINE_MAX_WORK set to 10 steps of one particle and ENGINE_QUICK_WORK to 3: a = 1/10
     (ceil(v/a) = 10, not beyond the cap) keeps the default cap, a = 1/11 gets the quick
-    one.  From rest a particle reaches velocity 1 after 1/a steps (the transient), then moves a site a step
-    (period 1, shift 1, D = 1); Brent's search sees that only with its hare at step 16
-    (tortoise 15; the one at step 7 was not periodic), checkpoint b = 7."""
+    one.  From rest a particle reaches velocity 1 after 1/a steps (the transient), then
+    moves a site a step (period 1, shift 1, D = 1); Brent's search sees that only with its
+    hare at step 16 (tortoise 15; the one at step 7 was not periodic), checkpoint b = 7."""
     import sys
 
     module = sys.modules["blank_traffic.impl.state"]
