@@ -4,9 +4,11 @@ the limit, and lifting it lets a small valid run through.  The campaign
 
 from __future__ import annotations
 
+import argparse
 import contextlib
 import io
 import math
+import re
 from collections.abc import Callable
 from fractions import Fraction
 
@@ -61,7 +63,7 @@ def test_travel_refuses_more_work_than_max_work_before_the_first_step() -> None:
     message = refused(
         lambda: spec.travel(X, HALF, 1, 2**63), "travel: 9223372036854775808 steps of 8 sites"
     )
-    assert "7.38e+19 site updates" in message and "spec.MAX_WORK" in message
+    assert "7.38e+19 site updates" in message and "(SPEC_MAX_UPDATES)" in message
     assert "max_work=" in message
     refused(
         lambda: spec.travel(X, HALF, 1, 10**5000), "integer of about 5001 digits", "about 10^500"
@@ -71,8 +73,8 @@ def test_travel_refuses_more_work_than_max_work_before_the_first_step() -> None:
 
 
 def test_travel_limit_can_be_lifted() -> None:
-    steps = limits.MAX_WORK // len(X) + 1  # just beyond the default
-    refused(lambda: spec.travel(X, HALF, 1, steps), "spec.MAX_WORK")
+    steps = limits.SPEC_MAX_UPDATES // len(X) + 1  # just beyond the default
+    refused(lambda: spec.travel(X, HALF, 1, steps), "(SPEC_MAX_UPDATES)")
     assert spec.travel(X, HALF, 1, 10, max_work=80) == spec.travel(X, HALF, 1, 10)
     # impl.Ring agrees with the lifted spec run (the long run itself is impl's)
     lifted = spec.travel(X, HALF, 1, 3000, max_work=8 * 3000)
@@ -92,7 +94,7 @@ def test_messages_survive_integers_too_large_to_print() -> None:
 
 def test_run_refuses_more_work_than_max_work() -> None:
     message = refused(
-        lambda: impl.run(X, HALF, 1, 10**12), "run: 1e+12 steps", "impl MAX_WORK", "max_work="
+        lambda: impl.run(X, HALF, 1, 10**12), "run: 1e+12 steps", "(ENGINE_MAX_WORK)", "max_work="
     )
     assert f"{(4 + impl_state.STEP_COST) * 10**12:.3g} particle updates" in message
     refused(
@@ -111,7 +113,7 @@ def test_batch_run_refuses_more_work_than_max_work_and_can_be_lifted() -> None:
     message = refused(
         lambda: impl.batch_run(batch, units.p, units.q, units.vq, 2**63), "batch_run:", "max_work="
     )
-    assert "particle updates" in message and "impl MAX_WORK" in message
+    assert "particle updates" in message and "(ENGINE_MAX_WORK)" in message
     per_step = batch.size + impl_state.STEP_COST
     refused(lambda: impl.batch_run(batch, 1, 2, 2, 5, max_work=5 * per_step - 1), "(max_work)")
     out = impl.batch_run(batch, 1, 2, 2, 5, max_work=5 * per_step)
@@ -122,14 +124,14 @@ def test_batch_run_refuses_more_work_than_max_work_and_can_be_lifted() -> None:
 
 
 def test_spec_time_average_velocity_refuses_a_tiny_a_after_the_quick_budget() -> None:
-    """ceil(v/a) = 10^6 steps from rest, beyond the default cap MAX_WORK // L: the search
-    stops after QUICK_WORK // L steps and says why."""
+    """ceil(v/a) = 10^6 steps from rest, beyond the default cap SPEC_MAX_UPDATES // L: the search
+    stops after SPEC_QUICK_UPDATES // L steps and says why."""
     x = spec.parse("0.0.", 1)
-    quick = limits.QUICK_WORK // 4
+    quick = limits.SPEC_QUICK_UPDATES // 4
     message = refused(
         lambda: spec.time_average_velocity(x, Fraction(1, 10**6)),
         f"within {quick} steps",
-        f"spec.MAX_WORK // L = {limits.MAX_WORK // 4}",
+        f"SPEC_MAX_UPDATES // L = {limits.SPEC_MAX_UPDATES // 4}",
         "ceil(v/a) = 1e+06 steps",
         "pass a larger max_steps",
     )
@@ -139,8 +141,8 @@ def test_spec_time_average_velocity_refuses_a_tiny_a_after_the_quick_budget() ->
 def test_spec_quick_budget_applies_only_beyond_the_default_cap(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
-    monkeypatch.setattr(averages, "MAX_WORK", 400)  # a default cap of 100 steps at L = 4
-    monkeypatch.setattr(averages, "QUICK_WORK", 40)  # 10 steps
+    monkeypatch.setattr(averages, "SPEC_MAX_UPDATES", 400)  # a default cap of 100 steps at L = 4
+    monkeypatch.setattr(averages, "SPEC_QUICK_UPDATES", 40)  # 10 steps
     x = spec.parse("0.0.", 1)
     refused(lambda: spec.time_average_velocity(x, Fraction(1, 200)), "within 10 steps", "= 200")
     # lifted: an explicit max_steps searches as far as it says
@@ -157,13 +159,13 @@ def test_impl_time_average_velocity_refuses_a_tiny_a_after_the_quick_budget(back
     x = spec.parse("0.0.", 1)
     ring = impl.Ring.from_config(x, Fraction(1, 10**12), backend=backend)
     cost = impl_state.NUMPY_STEP_COST if backend == "numpy" else impl_state.STEP_COST
-    quick = impl_state.QUICK_WORK // (2 + cost)
+    quick = limits.ENGINE_QUICK_WORK // (2 + cost)
     refused(ring.time_average_velocity, f"within {quick} steps", "ceil(v/a) = 1e+12", "max_steps")
 
 
 def test_impl_quick_budget_can_be_lifted(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(impl_state, "MAX_WORK", 66 * 100)  # 100 steps for two particles
-    monkeypatch.setattr(impl_state, "QUICK_WORK", 66 * 10)
+    monkeypatch.setattr(impl_state, "ENGINE_MAX_WORK", 66 * 100)  # 100 steps for two particles
+    monkeypatch.setattr(impl_state, "ENGINE_QUICK_WORK", 66 * 10)
     x, a = spec.parse("0.0.", 1), Fraction(1, 200)
     ring = impl.Ring.from_config(x, a, backend="numba" if "numba" in impl.available() else "numpy")
     if ring.kernels.name == "numba":
@@ -228,3 +230,132 @@ def test_experiments_work_limit_can_be_lifted(tmp_path: object) -> None:
     assert code == 2 and "more than --max-work 10" in err
     code, err = cli(["hysteresis", "--length", "4", "--max-work", "1000"])
     assert code == 0, err
+
+
+# --- one work limit for every command (issue 16) --------------------------------------------
+
+COMMANDS = ["simulate", "search", "fd", "hysteresis", "atlas"]
+
+
+def max_work_action(command: str) -> argparse.Action:
+    from blank_traffic.cli import build_parser
+
+    parser = build_parser(command)
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    return next(a for a in sub.choices[command]._actions if "--max-work" in a.option_strings)
+
+
+@pytest.mark.parametrize("command", COMMANDS)
+def test_every_command_has_the_one_max_work_default_and_help(command: str) -> None:
+    """--max-work of every command: default COMMAND_MAX_SITE_STEPS (on the parser, or
+    resolved from the command's defaults where --from must see what was given), the same
+    help, the default shown from the constant."""
+    from blank_traffic.cli import experiments as cli_experiments
+
+    action = max_work_action(command)
+    resolved = {
+        "fd": cli_experiments.FD_DEFAULTS,
+        "hysteresis": cli_experiments.HYSTERESIS_DEFAULTS,
+        "atlas": cli_experiments.ATLAS_DEFAULTS,
+    }
+    if command in resolved:
+        assert action.default is None
+        assert resolved[command]["max_work"] == limits.COMMAND_MAX_SITE_STEPS
+    else:
+        assert action.default == limits.COMMAND_MAX_SITE_STEPS
+    assert limits.COMMAND_MAX_SITE_STEPS == 10**10
+    help_text = action.help or ""
+    assert help_text.startswith("refuse, before it starts, a run estimated at more than N site")
+    assert help_text.endswith("; default 10^10)")
+    assert action.type is not None and action.type("1e12") == 10**12
+
+
+SHAPE = re.compile(
+    r"blank-traffic: error: (?P<what>.+) is estimated at (over )?(?P<need>\S+) site-steps, "
+    r"more than --max-work (?P<limit>\S+); (?P<hint>.+), or pass a larger --max-work\n"
+)
+
+
+@pytest.mark.parametrize(
+    ("argv", "what", "need"),
+    [
+        (["simulate", "01..1.", "--a", "1/2", "--steps", "1e10"], "a diagram of 6 sites", "6e+10"),
+        (["simulate", "--signed", "1 . 0", "--a", "1/2", "--steps", "1e10"], "a signed", "3e+10"),
+        (
+            ["simulate", "--random", "10", "1000000", "--a", "1/2", "--steps", "100000"],
+            "--random 10 1000000 with 100000 steps",
+            "1e+11",  # the ring's L sites x steps, not its 10 particles x steps
+        ),
+        (
+            ["search", "thm-2.1-corrected", "--a", "1/2", "--max-sites", "18"],
+            "search thm-2.1-corrected --engine exhaustive up to 18 sites",
+            "2.37e+10",
+        ),
+        (["fd", "--length", "1000000"], "fd: 196 rings", "1.96e+14"),
+        (["hysteresis", "--length", "100000"], "hysteresis: 1 loops of 199997 rings", "2e+15"),
+        (["atlas", "--max-length", "18"], "atlas up to 18 sites", "1.38e+10"),  # summed to past it
+    ],
+)
+def test_every_command_refuses_beyond_the_default_in_one_shape(
+    argv: list[str], what: str, need: str
+) -> None:
+    code, err = cli(argv)
+    found = SHAPE.fullmatch(err)
+    assert code == 2 and found is not None, err
+    assert found["what"].startswith(what) and found["need"] == need, err
+    assert found["limit"] == "1e+10"
+
+
+@pytest.mark.parametrize(
+    ("argv", "need"),
+    [
+        (["simulate", "01..1.", "--a", "1/2", "--steps", "3"], 24),  # 6 sites x 4 rows
+        (["simulate", "--signed", "1 . 0", "--a", "1/2", "--steps", "3"], 12),
+        (["simulate", "--random", "2", "1000", "--a", "1/2", "--steps", "10"], 10_000),
+        (["search", "thm-2.1-corrected", "--max-sites", "4"], 1866),
+        (["fd", "--length", "6", "--densities", "1/3", "--starts", "free"], 48),  # 6 (6 + 2)
+        (["hysteresis", "--length", "4"], 120),  # 5 rings of 4 (4 + 2)
+        (["atlas", "--a", "1/2", "--v", "2", "--max-length", "3"], 715),
+    ],
+)
+def test_every_command_runs_at_its_estimate_and_refuses_one_below(
+    argv: list[str], need: int
+) -> None:
+    """The estimate is exact here: --max-work NEED - 1 is refused in the one shape with
+    NEED in it, --max-work NEED lets the run through."""
+    code, err = cli([*argv, "--max-work", str(need - 1)])
+    found = SHAPE.fullmatch(err)
+    assert code == 2 and found is not None, err
+    assert found["need"] == str(need) and found["limit"] == str(need - 1), err
+    code, err = cli([*argv, "--max-work", str(need)])
+    assert code == 0, err
+
+
+def test_the_experiments_pass_max_work_to_the_library(monkeypatch: pytest.MonkeyPatch) -> None:
+    """fd, hysteresis and atlas hand --max-work to the library call, which refuses beyond
+    its own max_work= (default COMMAND_MAX_SITE_STEPS): with that default patched below the
+    run's estimate, the command still runs when --max-work allows it."""
+    from blank_traffic.experiments.atlas import atlas_experiment
+    from blank_traffic.experiments.fd import fundamental_diagram_experiment
+    from blank_traffic.experiments.hysteresis import hysteresis_experiment
+
+    monkeypatch.setattr(limits, "COMMAND_MAX_SITE_STEPS", 10)
+    refused(lambda: hysteresis_experiment(HALF, 1, 4, "gentle", [0]), "more than max_work 10")
+    refused(
+        lambda: hysteresis_experiment(HALF, 1, 4, "gentle", [0], max_work=119),
+        "1 loops is estimated at 120 site-steps, more than max_work 119",
+        "pass a larger max_work",
+    )
+    assert hysteresis_experiment(HALF, 1, 4, "gentle", [0], max_work=120)["loops"]
+    third = [Fraction(1, 3)]
+    refused(lambda: fundamental_diagram_experiment(HALF, 1, 6, third, ["free"]), "max_work 10")
+    assert fundamental_diagram_experiment(HALF, 1, 6, third, ["free"], max_work=48)["points"]
+    refused(lambda: atlas_experiment(HALF, 2, 3, max_work=714), "over 715 site-steps")
+    assert atlas_experiment(HALF, 2, 3, max_work=715)["rings"]
+    for argv in (
+        ["hysteresis", "--length", "4", "--max-work", "120"],
+        ["fd", "--length", "6", "--densities", "1/3", "--starts", "free", "--max-work", "48"],
+        ["atlas", "--a", "1/2", "--v", "2", "--max-length", "3", "--max-work", "715"],
+    ):
+        code, err = cli(argv)
+        assert code == 0, (argv, err)
