@@ -4,5 +4,5 @@
   generate``), checked in under ``vectors/`` and shipped as ``blank_traffic.vectors``.
 - ``conformance``: the checker that runs another implementation as a subprocess speaking
   the JSON-lines protocol of docs/CONFORMANCE.md (``blank-traffic conformance``).
-- ``trace``: docs/TRACEABILITY.md, one row per label of the paper (reference/labels.json).
+- ``trace``: docs/TRACEABILITY.md, one row per label of the paper (paper/labels.json).
 """

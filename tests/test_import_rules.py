@@ -18,6 +18,7 @@ PACKAGES = {
     "blank_traffic": "blank_traffic",
     "spec": "blank_traffic.spec",
     "support": "blank_traffic.support",
+    "paper": "blank_traffic.paper",
     "impl": "blank_traffic.impl",
     "proofs": "blank_traffic.proofs",
     "search": "blank_traffic.search",
@@ -25,12 +26,14 @@ PACKAGES = {
     "experiments": "blank_traffic.experiments",
 }
 #: The layers from the ground up: a module may import its own layer and those before it,
-#: never one after it (``blank_traffic`` is the face: the command line, examples, diagram and
+#: never one after it (``paper`` is the paper as data, above spec and support and below every
+#: engine; ``blank_traffic`` is the face: the command line, examples, diagram and
 #: the public re-export of the strategies; its root ``__init__`` holds only ``__version__``,
 #: and every package's parent, so importing it is no edge).
 LAYERS = (
     "spec",
     "support",
+    "paper",
     "impl",
     "proofs",
     "experiments",
@@ -151,6 +154,8 @@ FLOORS = {
         "dask",
         "distributed",
     },
+    #: The paper as data: the spec and support, never an engine (paper/__init__.py).
+    "blank_traffic.paper": {"blank_traffic", "blank_traffic.spec", "blank_traffic.support"},
 }
 
 

@@ -1,4 +1,4 @@
-"""docs/TRACEABILITY.md and reference/labels.json agree with the paper and the code."""
+"""docs/TRACEABILITY.md and paper/labels.json agree with the paper and the code."""
 
 from __future__ import annotations
 
@@ -39,7 +39,7 @@ def paper_source() -> Path | None:
 
 
 def test_labels_are_every_label_of_the_paper() -> None:
-    data = json.loads((ROOT / "reference" / "labels.json").read_text())
+    data = json.loads((ROOT / "paper" / "labels.json").read_text())
     assert data["paper"] == "arXiv:math/0408240"
     names = [entry["label"] for entry in data["labels"]]
     assert len(names) == len(set(names))
