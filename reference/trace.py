@@ -117,9 +117,7 @@ class Label:
 
 def load_labels() -> tuple[str, list[Label]]:
     """(arXiv id, labels) from paper/labels.json (shipped with the package)."""
-    data = json.loads(
-        resources.files("blank_traffic.paper").joinpath("labels.json").read_text()
-    )
+    data = json.loads(resources.files("blank_traffic.paper").joinpath("labels.json").read_text())
     return data["paper"], [Label(**entry) for entry in data["labels"]]
 
 
