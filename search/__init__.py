@@ -1,5 +1,6 @@
-"""blank_traffic.search: the paper's claims as data, and the engines that hunt counterexamples.
+"""blank_traffic.search: the engines that hunt counterexamples to the paper's claims.
 
-Claims (``search.claims``) are defined with the spec only; engines (exhaustive, random,
-symbolic) decide them and never define them (docs/DESIGN.md, "Beyond the three layers").
+Claims are data of the paper (``blank_traffic.paper.claims``, ``blank_traffic.paper.registry``)
+written with the spec only; engines (exhaustive, random, symbolic) decide them and never
+define them (docs/DESIGN.md, "Beyond the three layers").
 """

@@ -9,7 +9,7 @@ import shlex
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
-    from .claims import Claim, Instance
+    from blank_traffic.paper.claims import Claim, Instance
 
 
 def replay_steps(inst: Instance) -> int:

@@ -6,7 +6,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from .claims import Claim
+from blank_traffic.paper.claims import Claim
+
 from .sensitivity import ANNOTATE_MAX
 
 CLAIMS_MD = Path(__file__).resolve().parent.parent / "docs" / "CLAIMS.md"

@@ -21,9 +21,9 @@ from dataclasses import dataclass, field, replace
 from fractions import Fraction
 from typing import Any
 
+from blank_traffic.paper.claims import ENGINES, Claim, Instance, Result
 from blank_traffic.spec import HOLE, Config, ModelError, is_admissible, jams, n_particles
 
-from .claims import ENGINES, Claim, Instance, Result
 from .user import OutOfTime, Seen, watchdog
 
 NO_CX = "no-counterexample"

@@ -28,11 +28,11 @@ from dataclasses import dataclass, field, replace
 from fractions import Fraction
 from typing import Any
 
+from blank_traffic.paper.claims import Claim, Domain, Instance, Result
 from blank_traffic.spec import ModelError, jams, positive
 from blank_traffic.support.sweep import check_scheduler, sweep
 
 from . import enumerate as en
-from .claims import Claim, Domain, Instance, Result
 
 ENGINE = "exhaustive"
 #: ``Domain.instance_ok`` when a claim sets none.

@@ -13,7 +13,7 @@ from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
-from .claims import Claim, Result
+from blank_traffic.paper.claims import Claim, Result
 
 MANIFEST = Path(__file__).resolve().parent.parent / "proofs" / "manifest.json"
 SCHEMA = MANIFEST.with_name("manifest.schema.json")

@@ -33,6 +33,7 @@ from fractions import Fraction
 from functools import lru_cache
 from math import ceil, floor
 
+from blank_traffic.paper.claims import Claim, Domain, Instance, Variant
 from blank_traffic.spec import (
     HOLE,
     Config,
@@ -57,7 +58,6 @@ from blank_traffic.spec import (
     weight,
 )
 
-from .claims import Claim, Domain, Instance, Variant
 from .exhaustive import ADM_PRESERVATION, ORDER_KEPT, theorem_2_1_path
 from .ring_laws import CLAIMS as RING_LAWS
 

@@ -49,10 +49,10 @@ from blank_traffic.experiments.laws import (
     fd_ring,
     has_lower,
 )
+from blank_traffic.paper.claims import Claim, Domain, Instance, Variant
 from blank_traffic.spec import HOLE, ModelError
 
 from . import enumerate as en
-from .claims import Claim, Domain, Instance, Variant
 
 F = Fraction
 RING = ("ring",)

@@ -23,7 +23,7 @@ from dataclasses import replace
 from fractions import Fraction
 from typing import Any
 
-from .claims import Claim, Result
+from blank_traffic.paper.claims import Claim, Result
 
 #: The verdict every sensitivity variant must meet.
 KILLED = "counterexample"

@@ -45,7 +45,8 @@ def max_steps_to_nonnegative(
     """The largest number of steps of the signed dynamics (``reading``) before every
     velocity is >= 0, over every configuration of ``signed_configs``, with a configuration
     that needs them (Section 1: "after a finite time (of order v/a)")."""
-    from .claims import Instance
+    from blank_traffic.paper.claims import Instance
+
     from .registry import signed_nonnegative_after
 
     best, witness = 0, None

@@ -33,10 +33,10 @@ from __future__ import annotations
 from functools import cache
 from typing import Any
 
+from blank_traffic.paper.claims import Claim
 from blank_traffic.spec import ModelError
 
 from . import enumerate as en
-from .claims import Claim
 
 #: The kernels' ``cond`` codes (``kernels.CONDS``).
 CONDS = {"printed": 0, "shifted": 1, "corrected": 2}

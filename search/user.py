@@ -30,9 +30,8 @@ from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
+from blank_traffic.paper.claims import ENGINES, Claim, Domain, Instance
 from blank_traffic.spec import ModelError
-
-from .claims import ENGINES, Claim, Domain, Instance
 
 #: The exit status of ``search`` when the claim itself failed (raised, returned a non-bool).
 CLAIM_FAILED = 4

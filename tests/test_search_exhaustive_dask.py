@@ -7,9 +7,9 @@ from __future__ import annotations
 from fractions import Fraction as F
 
 import pytest
+from blank_traffic.paper.claims import Claim, Domain, Instance
 from blank_traffic.search import exhaustive as ex
 from blank_traffic.search import registry
-from blank_traffic.search.claims import Claim, Domain, Instance
 
 distributed = pytest.importorskip("distributed")
 

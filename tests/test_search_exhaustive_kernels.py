@@ -14,10 +14,10 @@ from fractions import Fraction as F
 
 import numpy as np
 import pytest
+from blank_traffic.paper.claims import Instance
 from blank_traffic.search import enumerate as en
 from blank_traffic.search import exhaustive as ex
 from blank_traffic.search import kernels
-from blank_traffic.search.claims import Instance
 
 from blank_traffic import spec
 

@@ -9,9 +9,9 @@ from dataclasses import replace
 from fractions import Fraction as F
 
 import pytest
+from blank_traffic.paper.claims import ENGINES, Claim, Domain, Instance
 from blank_traffic.proofs.checks import CHECKS
 from blank_traffic.search import engines, registry
-from blank_traffic.search.claims import ENGINES, Claim, Domain, Instance
 from blank_traffic.search.registry import BY_ID, CLAIMS
 
 from blank_traffic import spec

@@ -11,8 +11,8 @@ from fractions import Fraction as F
 from pathlib import Path
 
 import pytest
+from blank_traffic.paper.claims import Claim, Domain
 from blank_traffic.search import engines
-from blank_traffic.search.claims import Claim, Domain
 from blank_traffic.search.registry import BY_ID
 from blank_traffic.spec import ModelError
 
@@ -24,7 +24,7 @@ import sys
 import time
 from fractions import Fraction as F
 
-from blank_traffic.search.claims import Claim, Domain
+from blank_traffic.paper.claims import Claim, Domain
 
 
 def ok(inst):

@@ -35,7 +35,7 @@ from blank_traffic.search.describe import (
 from blank_traffic.spec import ModelError, positive
 
 if TYPE_CHECKING:
-    from blank_traffic.search.claims import Claim, Result
+    from blank_traffic.paper.claims import Claim, Result
 
 WIDTH = 100
 
