@@ -33,6 +33,7 @@ import time
 from fractions import Fraction
 
 import numpy as np
+from blank_traffic.paper import claims
 from blank_traffic.paper.claims import Claim, Domain
 from blank_traffic.search import enumerate as en
 from blank_traffic.search import exhaustive as ex
@@ -53,7 +54,7 @@ CLAIMS = {
         DOMAIN,
         printed,
         ("exhaustive",),
-        batch=ex.theorem_2_1_path("printed"),
+        batch=claims.theorem_2_1_path("printed"),
     ),
     "corrected": Claim(
         "thm-2.1-corrected",
@@ -63,7 +64,7 @@ CLAIMS = {
         DOMAIN,
         corrected,
         ("exhaustive",),
-        batch=ex.theorem_2_1_path("corrected"),
+        batch=claims.theorem_2_1_path("corrected"),
     ),
 }
 

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
-from blank_traffic.spec import Config
+from blank_traffic.spec import Config, ModelError
 
 #: Every verdict an engine may report.
 VERDICTS = (
@@ -28,6 +28,10 @@ VERDICTS = (
 
 #: Every engine a claim may name.
 ENGINES = ("exhaustive", "random", "symbolic")
+
+#: The values of a of the every-length automaton checks (proofs/automata.py); the registry
+#: names one symbolic check per value (``paper.registry.common.grid_checks``).
+GRID_A = ("1", "1/2", "1/3", "1/4", "2/3", "1/5")
 
 
 def _always(_: object) -> bool:
@@ -104,13 +108,40 @@ class Variant:
 
 
 @dataclass(frozen=True)
+class FastPath:
+    """A claim's ``batch``: the name and arguments of a vectorised fast path, a token only.
+    The exhaustive engine resolves it (``search.exhaustive.run_path``) to
+    ``search.kernels.path_<name>(batch, *args)``, which returns one int8 per instance: 1 the
+    claim holds, 0 it fails, -1 the instance is outside the claim's hypotheses
+    (``Domain.instance_ok`` false).  Picklable, and it imports nothing."""
+
+    name: str
+    args: tuple[Any, ...] = ()
+
+
+def theorem_2_1_path(cond: str) -> FastPath:
+    """The fast path of Theorem 2.1 (t:life-time) on line jams, v = 1: tau(J) = W(BA(J))
+    with BA by the printed algorithm (``cond="printed"``), the shifted (eq:life-cond)
+    (``"shifted"``) or the corrected theorem (``"corrected"``, docs/ERRATA.md E7)."""
+    if cond not in ("printed", "shifted", "corrected"):
+        raise ModelError(f"cond must be printed, shifted or corrected, got {cond!r}")
+    return FastPath("theorem_2_1", (cond,))
+
+
+#: Fast paths of adm-preservation (T x admissible) and order-and-collision (sigma keeps every
+#: particle, in order), rings and line windows.
+ADM_PRESERVATION = FastPath("adm_preservation")
+ORDER_KEPT = FastPath("order_kept")
+
+
+@dataclass(frozen=True)
 class Claim:
     """A statement of the paper (or a user's conjecture) on one concrete instance.
 
     ``sentence`` is quoted from the paper; ``finite_form`` says how an infinite statement is
     read on finitely many sites; ``holds`` is the predicate, written with the spec only;
-    ``symbolic`` names the proofs checks (proofs/checks.py) that decide it; ``batch`` is an
-    optional vectorised fast path, tested against ``holds``.
+    ``symbolic`` names the proofs checks (proofs/checks.py) that decide it; ``batch`` names an
+    optional vectorised fast path (``FastPath``), tested against ``holds``.
     """
 
     id: str
@@ -121,7 +152,7 @@ class Claim:
     holds: Callable[[Instance], bool]
     engines: tuple[str, ...]
     symbolic: tuple[str, ...] = ()
-    batch: Callable[..., Any] | None = None
+    batch: FastPath | None = None
     #: Whether an instance is a real test of the claim: its hypothesis holds and the
     #: conclusion is not already implied by the way the instance was built (the exhaustive
     #: result reports how many such instances it examined, ``Result.nonvacuous``).  None:

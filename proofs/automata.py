@@ -37,9 +37,6 @@ from blank_traffic.spec import (
 from . import certificate as cert
 from .certificate import NONE, OVERFLOW, VIOLATION, Machine, State, Symbol
 
-#: The values of a proved on the grid; a = 1/5 extends the real-velocity corollary to
-#: a >= 1/5 (docs/PROOFS.md).
-GRID_A = ("1", "1/2", "1/3", "1/4", "2/3", "1/5")
 #: Where ``prove`` writes the certificates (the committed copies live here too).
 CERTIFICATES = Path(__file__).resolve().parent / "certificates"
 #: The certificates written in this process, by check id (``prove`` reports them).

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from fractions import Fraction
 
+from blank_traffic.paper.claims import GRID_A
+
 from . import algebra, automata, dynamics, lifetimes
 from .verdicts import PROVED, REFUTED, UNKNOWN, Budget, Check, Outcome
 
@@ -134,10 +136,10 @@ def grid_bounds(a: str) -> dict:
 
 
 def grid_checks() -> tuple[Check, ...]:
-    """Per a of automata.GRID_A: the lemma and the corrected Theorem 2.1 (proved, with a
+    """Per a of paper.claims.GRID_A: the lemma and the corrected Theorem 2.1 (proved, with a
     certificate) and the printed Theorem 2.1 (refuted by the shortest violating word)."""
     out = []
-    for a in automata.GRID_A:
+    for a in GRID_A:
         domain = (
             f"jams on the line, v = 1, a = {a}, velocities multiples of 1/{Fraction(a).denominator}"
         )

@@ -16,6 +16,7 @@ from fractions import Fraction
 from math import floor
 from typing import TYPE_CHECKING
 
+from blank_traffic.paper.claims import GRID_A
 from blank_traffic.spec import (
     Config,
     basin_by_theorem,
@@ -31,8 +32,6 @@ from blank_traffic.spec import (
     w,
 )
 from blank_traffic.spec.model import particle_sites
-
-from .automata import GRID_A
 
 if TYPE_CHECKING:  # verdicts imports z3; the type alone is needed here
     from .verdicts import Counterexample

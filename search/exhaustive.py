@@ -28,7 +28,7 @@ from dataclasses import dataclass, field, replace
 from fractions import Fraction
 from typing import Any
 
-from blank_traffic.paper.claims import Claim, Domain, Instance, Result
+from blank_traffic.paper.claims import Claim, Domain, FastPath, Instance, Result
 from blank_traffic.spec import ModelError, jams, positive
 from blank_traffic.support.sweep import check_scheduler, sweep
 
@@ -70,29 +70,12 @@ class Batch:
     vq: int
 
 
-@dataclass(frozen=True)
-class FastPath:
-    """A claim's ``batch``: ``FastPath(name, args)(batch)`` calls
-    ``search.kernels.path_<name>(batch, *args)``, which returns one int8 per instance:
-    1 the claim holds, 0 it fails, -1 the instance is outside the claim's hypotheses
-    (``Domain.instance_ok`` false).  Picklable, and importing it imports no numpy."""
+def run_path(path: FastPath, batch: Batch) -> Any:
+    """The codes of the claim's fast path ``path`` (``paper.claims.FastPath``) on ``batch``:
+    ``search.kernels.path_<name>(batch, *args)``, one int8 per instance."""
+    from . import kernels
 
-    name: str
-    args: tuple[Any, ...] = ()
-
-    def __call__(self, batch: Batch) -> Any:
-        from . import kernels
-
-        return getattr(kernels, f"path_{self.name}")(batch, *self.args)
-
-
-def theorem_2_1_path(cond: str) -> FastPath:
-    """The fast path of Theorem 2.1 (t:life-time) on line jams, v = 1: tau(J) = W(BA(J))
-    with BA by the printed algorithm (``cond="printed"``), the shifted (eq:life-cond)
-    (``"shifted"``) or the corrected theorem (``"corrected"``, docs/ERRATA.md E7)."""
-    if cond not in ("printed", "shifted", "corrected"):
-        raise ModelError(f"cond must be printed, shifted or corrected, got {cond!r}")
-    return FastPath("theorem_2_1", (cond,))
+    return getattr(kernels, f"path_{path.name}")(batch, *path.args)
 
 
 # --- shards and their results ----------------------------------------------------------------
@@ -182,7 +165,7 @@ def fast_chunk(shard: Shard) -> Tally:
 
     lay = en.layer(shard.boundary, shard.sites, shard.grid)
     path = shard.claim.batch
-    if isinstance(path, FastPath) and FUSED:
+    if path is not None and FUSED:
         fused = getattr(kernels, f"fused_{path.name}", None)
         if fused is not None and shard.boundary == "line" and shard.claim.domain.jam_claim:
             return fused_chunk(fused, lay, shard, path.args)
@@ -205,8 +188,8 @@ def fast_chunk(shard: Shard) -> Tally:
     else:
         rows, jam_array = np.arange(len(windows), dtype=np.int64), None
     batch = Batch(windows, rows, jam_array, shard.boundary, shard.grid.p, q, shard.grid.vq)
-    assert shard.claim.batch is not None
-    codes = np.asarray(shard.claim.batch(batch))
+    assert path is not None
+    codes = np.asarray(run_path(path, batch))
     if codes.shape != rows.shape:
         raise ModelError(f"claim {shard.claim.id}: its fast path returned {codes.shape} codes")
     failing = np.flatnonzero(codes == 0)
@@ -489,9 +472,3 @@ def finish(
         return Result(claim.id, ENGINE, "unknown", text, state.instances, seconds, None)
     text = domain_text(claim, sites, a_s, v_s, state.instances)
     return Result(claim.id, ENGINE, "no-counterexample", text, state.instances, seconds, None)
-
-
-#: Fast paths (``search.kernels``) of adm-preservation (T x admissible) and order-and-collision
-#: (sigma keeps every particle, in order), rings and line windows.
-ADM_PRESERVATION = FastPath("adm_preservation")
-ORDER_KEPT = FastPath("order_kept")

@@ -418,7 +418,7 @@ def ring_admissible(x, q, vq):
     return out
 
 
-# --- fast paths (``exhaustive.FastPath``): one int8 per instance, 1 holds / 0 fails ----------
+# --- fast paths (``paper.claims.FastPath``): one int8 per instance, 1 holds / 0 fails ----------
 
 
 def path_theorem_2_1(batch, cond):

@@ -33,7 +33,16 @@ from fractions import Fraction
 from functools import lru_cache
 from math import ceil, floor
 
-from blank_traffic.paper.claims import Claim, Domain, Instance, Variant
+from blank_traffic.paper.claims import (
+    ADM_PRESERVATION,
+    GRID_A,
+    ORDER_KEPT,
+    Claim,
+    Domain,
+    Instance,
+    Variant,
+    theorem_2_1_path,
+)
 from blank_traffic.spec import (
     HOLE,
     Config,
@@ -58,7 +67,6 @@ from blank_traffic.spec import (
     weight,
 )
 
-from .exhaustive import ADM_PRESERVATION, ORDER_KEPT, theorem_2_1_path
 from .ring_laws import CLAIMS as RING_LAWS
 
 F = Fraction
@@ -115,8 +123,6 @@ def basin_weight(x: Config, n: int, m: int, a: Fraction, cond: str) -> int:
 
 def grid_checks(claim: str) -> tuple[str, ...]:
     """The every-length checks of ``claim`` (proofs/automata.py), one per a of the grid."""
-    from blank_traffic.proofs.automata import GRID_A
-
     return tuple(f"{claim}:grid-a={a}" for a in GRID_A)
 
 

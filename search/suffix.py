@@ -51,11 +51,9 @@ BLOCKS = 64
 def applies(claim: Claim, lay: en.Layer) -> bool:
     """Whether the layer runs here: the claim's fast path is Theorem 2.1's, on line jams,
     v = 1 (a particle of velocity 1 forces one hole, and a jam's leader is never blocked)."""
-    from .exhaustive import FastPath
-
     path = claim.batch
     return (
-        isinstance(path, FastPath)
+        path is not None
         and path.name == "theorem_2_1"
         and len(path.args) == 1
         and path.args[0] in CONDS
@@ -303,10 +301,10 @@ def run_layer(claim: Claim, lay: en.Layer, state: Any) -> Any:
     """The layer's Tally (``search.exhaustive``): prefixes of the layer's length walked
     (and remembered in ``state.memo``), shorter ones from the memo, each times its right
     completions; the least failure as the exhaustive engine orders them."""
-    from .exhaustive import FastPath, Found, Tally
+    from .exhaustive import Found, Tally
 
     path = claim.batch
-    assert isinstance(path, FastPath)  # applies(claim, lay)
+    assert path is not None  # applies(claim, lay)
     cond = path.args[0]
     grid, sites = lay.grid, lay.sites
     memo = state.memo.setdefault(("theorem_2_1", cond, grid), {})

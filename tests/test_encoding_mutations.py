@@ -29,6 +29,7 @@ import pytest
 pytest.importorskip("z3")
 pytest.importorskip("sympy")
 
+from blank_traffic.paper.claims import GRID_A  # noqa: E402
 from blank_traffic.proofs import algebra, automata, dynamics, lifetimes  # noqa: E402
 from blank_traffic.proofs import certificate as cert  # noqa: E402
 from blank_traffic.proofs import encode as enc  # noqa: E402
@@ -129,9 +130,7 @@ def grid(check_id: str) -> Callable[[Budget], Outcome]:
 
 
 GRID = [
-    f"{claim}:grid-a={a}"
-    for a in automata.GRID_A
-    for claim in ("ba-weight:corrected", "thm-2.1-corrected")
+    f"{claim}:grid-a={a}" for a in GRID_A for claim in ("ba-weight:corrected", "thm-2.1-corrected")
 ]
 
 #: check id -> (how it is run here, the verdict the unmutated check gives at that bound).

@@ -11,6 +11,7 @@ from fractions import Fraction as F
 
 import numpy as np
 import pytest
+from blank_traffic.paper import claims
 from blank_traffic.paper.claims import Claim, Domain, Instance
 from blank_traffic.search import enumerate as en
 from blank_traffic.search import exhaustive as ex
@@ -139,7 +140,7 @@ PRINTED = Claim(
     THEOREM,
     printed,
     ("exhaustive",),
-    batch=ex.theorem_2_1_path("printed"),
+    batch=claims.theorem_2_1_path("printed"),
 )
 CORRECTED = Claim(
     "t-corrected",
@@ -149,7 +150,7 @@ CORRECTED = Claim(
     THEOREM,
     corrected,
     ("exhaustive",),
-    batch=ex.theorem_2_1_path("corrected"),
+    batch=claims.theorem_2_1_path("corrected"),
 )
 
 
@@ -308,7 +309,7 @@ RING = Domain(("ring",), (F(1, 2),), (F(1),), 6)
 
 
 @pytest.mark.parametrize(
-    ("holds", "path"), [(adm_kept, ex.ADM_PRESERVATION), (order_kept, ex.ORDER_KEPT)]
+    ("holds", "path"), [(adm_kept, claims.ADM_PRESERVATION), (order_kept, claims.ORDER_KEPT)]
 )
 def test_ring_fast_paths_are_their_spec_predicates(holds, path):
     for a, v, most in CASES:
@@ -318,7 +319,7 @@ def test_ring_fast_paths_are_their_spec_predicates(holds, path):
             lay = en.layer("ring", sites, grid)
             windows = en.fill(lay, 0, lay.count)
             batch = ex.Batch(windows, np.arange(len(windows)), None, "ring", grid.p, q, grid.vq)
-            codes = path(batch)
+            codes = ex.run_path(path, batch)
             for row, code in zip(windows.tolist(), codes.tolist(), strict=True):
                 inst = Instance(en.as_config(tuple(row), q), a, v, "ring")
                 assert code == int(holds(inst)), inst

@@ -7,6 +7,7 @@ from __future__ import annotations
 from fractions import Fraction as F
 
 import pytest
+from blank_traffic.paper import claims
 from blank_traffic.paper.claims import Claim, Domain, Instance
 from blank_traffic.search import exhaustive as ex
 from blank_traffic.search import registry
@@ -27,7 +28,7 @@ PRINTED = Claim(
     THEOREM,
     printed,
     ("exhaustive",),
-    batch=ex.theorem_2_1_path("printed"),
+    batch=claims.theorem_2_1_path("printed"),
 )
 CORRECTED = Claim(
     "c",
@@ -37,7 +38,7 @@ CORRECTED = Claim(
     THEOREM,
     corrected,
     ("exhaustive",),
-    batch=ex.theorem_2_1_path("corrected"),
+    batch=claims.theorem_2_1_path("corrected"),
 )
 RINGS = Domain(("ring",), (F(1, 2),), (F(2),), 6)
 

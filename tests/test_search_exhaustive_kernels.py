@@ -14,6 +14,7 @@ from fractions import Fraction as F
 
 import numpy as np
 import pytest
+from blank_traffic.paper import claims
 from blank_traffic.paper.claims import Instance
 from blank_traffic.search import enumerate as en
 from blank_traffic.search import exhaustive as ex
@@ -109,11 +110,11 @@ def registry():
 
 #: The fast paths this engine offers for registry claims.
 OFFERED = {
-    "thm-2.1": ex.theorem_2_1_path("printed"),
-    "thm-2.1-shifted-cond": ex.theorem_2_1_path("shifted"),
-    "thm-2.1-corrected": ex.theorem_2_1_path("corrected"),
-    "adm-preservation": ex.ADM_PRESERVATION,
-    "order-and-collision": ex.ORDER_KEPT,
+    "thm-2.1": claims.theorem_2_1_path("printed"),
+    "thm-2.1-shifted-cond": claims.theorem_2_1_path("shifted"),
+    "thm-2.1-corrected": claims.theorem_2_1_path("corrected"),
+    "adm-preservation": claims.ADM_PRESERVATION,
+    "order-and-collision": claims.ORDER_KEPT,
 }
 
 
@@ -139,7 +140,7 @@ def codes_and_predicate(claim, path, boundary, sites, a, v):
         jams = np.stack([ns, ms], axis=1)
     else:
         rows, jams = np.arange(len(windows)), None
-    got = path(ex.Batch(windows, rows, jams, boundary, grid.p, q, grid.vq)).tolist()
+    got = ex.run_path(path, ex.Batch(windows, rows, jams, boundary, grid.p, q, grid.vq)).tolist()
     want = []
     for j, r in enumerate(rows.tolist()):
         jam = None if jams is None else (int(jams[j, 0]), int(jams[j, 1]))

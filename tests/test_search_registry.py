@@ -9,7 +9,7 @@ from dataclasses import replace
 from fractions import Fraction as F
 
 import pytest
-from blank_traffic.paper.claims import ENGINES, Claim, Domain, Instance
+from blank_traffic.paper.claims import ENGINES, Claim, Domain, FastPath, Instance
 from blank_traffic.proofs.checks import CHECKS
 from blank_traffic.search import engines, registry
 from blank_traffic.search.registry import BY_ID, CLAIMS
@@ -203,7 +203,7 @@ def test_an_engine_never_reports_an_unconfirmed_counterexample() -> None:
     with pytest.raises(spec.ModelError, match="same answer for the same instance"):
         engines.replayed(claim, inst("0", 1))
     with pytest.raises(AssertionError):
-        engines.replayed(replace(claim, batch=lambda batch: None), inst("0", 1))
+        engines.replayed(replace(claim, batch=FastPath("any")), inst("0", 1))
 
 
 def test_out_of_time_is_unknown() -> None:
