@@ -33,11 +33,11 @@ import time
 from fractions import Fraction
 
 import numpy as np
-from blank_traffic.paper import claims
+from blank_traffic.paper import claims, registry
 from blank_traffic.paper.claims import Claim, Domain
 from blank_traffic.search import enumerate as en
 from blank_traffic.search import exhaustive as ex
-from blank_traffic.search import kernels, registry
+from blank_traffic.search import kernels
 from blank_traffic.search import suffix as sx
 
 #: Theorem 2.1 printed and corrected, by the spec (the registry's predicates)

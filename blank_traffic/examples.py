@@ -18,8 +18,8 @@ from fractions import Fraction
 from math import ceil
 
 from blank_traffic import diagram, spec
+from blank_traffic.paper import registry
 from blank_traffic.paper.claims import Instance
-from blank_traffic.search import registry
 from blank_traffic.search.registry import BY_ID
 from blank_traffic.spec import HOLE, Config, ModelError
 from blank_traffic.spec.jams import basin_by_equation

@@ -11,11 +11,11 @@ from fractions import Fraction as F
 
 import numpy as np
 import pytest
-from blank_traffic.paper import claims
+from blank_traffic.paper import claims, registry
 from blank_traffic.paper.claims import Claim, Domain, Instance
 from blank_traffic.search import enumerate as en
 from blank_traffic.search import exhaustive as ex
-from blank_traffic.search import kernels, registry
+from blank_traffic.search import kernels
 
 from blank_traffic import spec
 

@@ -7,10 +7,9 @@ from __future__ import annotations
 from fractions import Fraction as F
 
 import pytest
-from blank_traffic.paper import claims
+from blank_traffic.paper import claims, registry
 from blank_traffic.paper.claims import Claim, Domain, Instance
 from blank_traffic.search import exhaustive as ex
-from blank_traffic.search import registry
 
 distributed = pytest.importorskip("distributed")
 

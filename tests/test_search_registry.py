@@ -9,9 +9,10 @@ from dataclasses import replace
 from fractions import Fraction as F
 
 import pytest
+from blank_traffic.paper import registry
 from blank_traffic.paper.claims import ENGINES, Claim, Domain, FastPath, Instance
 from blank_traffic.proofs.checks import CHECKS
-from blank_traffic.search import engines, registry
+from blank_traffic.search import engines
 from blank_traffic.search.registry import BY_ID, CLAIMS
 
 from blank_traffic import spec

@@ -11,9 +11,10 @@ from fractions import Fraction as F
 from pathlib import Path
 
 import pytest
+from blank_traffic.paper import registry
 from blank_traffic.paper.claims import Claim, Domain, Instance, Variant
 from blank_traffic.search import enumerate as en
-from blank_traffic.search import registry, sensitivity
+from blank_traffic.search import sensitivity
 from blank_traffic.search.engines import run
 from blank_traffic.search.registry import BY_ID, CLAIMS
 
