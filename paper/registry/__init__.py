@@ -854,7 +854,9 @@ V12 = (ONE, F(2))
 
 #: No further hypothesis on the instance: the Domain's own default, so that the exhaustive
 #: engine recognises it and may use a claim's fast path (search.exhaustive.fast_path).
-every: Callable[[Instance], bool] = Domain((), (), (), 1).instance_ok
+every: Callable[[Instance], bool] = Domain(
+    boundaries=(), a_values=(), v_values=(), max_sites=1
+).instance_ok
 
 
 def line_domain(
@@ -929,163 +931,179 @@ JAM_FORM = (
 
 CLAIMS: tuple[Claim, ...] = (
     Claim(
-        "adm-preservation",
-        "(e:adm-pos), (e:maps)",
-        "Observe that after the application of the map A any configuration becomes admissible "
-        "which ensures that the map T preserves the space of admissible configurations X.",
-        f"{RING_FORM}; {LINE_FORM}; T x is admissible (e:adm-pos)",
-        Domain(RING_AND_LINE, A_SMALL_V2, V12, 4),
-        adm_preserved,
-        ("exhaustive", "random", "symbolic"),
-        ("adm-preservation",),
-        ADM_PRESERVATION,
+        id="adm-preservation",
+        label="(e:adm-pos), (e:maps)",
+        sentence=(
+            "Observe that after the application of the map A any configuration becomes admissible "
+            "which ensures that the map T preserves the space of admissible configurations X."
+        ),
+        finite_form=f"{RING_FORM}; {LINE_FORM}; T x is admissible (e:adm-pos)",
+        domain=Domain(boundaries=RING_AND_LINE, a_values=A_SMALL_V2, v_values=V12, max_sites=4),
+        holds=adm_preserved,
+        engines=("exhaustive", "random", "symbolic"),
+        symbolic=("adm-preservation",),
+        batch=ADM_PRESERVATION,
     ),
     Claim(
-        "order-and-collision",
-        "(e:maps) sigma",
-        "In other words all particles in an admissible configuration can be moved in arbitrary "
-        "order by the distance equal to the corresponding velocities without collisions.",
-        f"{RING_FORM}; {LINE_FORM}; sigma x keeps every particle (spec.sigma)",
-        Domain(RING_AND_LINE, A_SMALL_V2, V12, 4),
-        sigma_keeps_particles,
-        ("exhaustive", "random", "symbolic"),
-        ("order-and-collision",),
-        ORDER_KEPT,
+        id="order-and-collision",
+        label="(e:maps) sigma",
+        sentence=(
+            "In other words all particles in an admissible configuration can be moved in arbitrary "
+            "order by the distance equal to the corresponding velocities without collisions."
+        ),
+        finite_form=f"{RING_FORM}; {LINE_FORM}; sigma x keeps every particle (spec.sigma)",
+        domain=Domain(boundaries=RING_AND_LINE, a_values=A_SMALL_V2, v_values=V12, max_sites=4),
+        holds=sigma_keeps_particles,
+        engines=("exhaustive", "random", "symbolic"),
+        symbolic=("order-and-collision",),
+        batch=ORDER_KEPT,
     ),
     Claim(
-        "mass-conservation",
-        "(eq:mass-cons), Lemma 2.1 (l:inv-den)",
-        "For any n, m we have |N_p(x[-n, m]) - N_p((T x)[-n, m])| <= 2",
-        f"{LINE_FORM}: every segment [lo, hi] with -1 <= lo <= hi <= len(T x); {RING_FORM}: "
-        "every segment shorter than the period",
-        Domain(RING_AND_LINE, A_SMALL_V2, V12, 4),
-        mass_conserved(2),
-        ("exhaustive", "random", "symbolic"),
-        ("mass-conservation",),
+        id="mass-conservation",
+        label="(eq:mass-cons), Lemma 2.1 (l:inv-den)",
+        sentence="For any n, m we have |N_p(x[-n, m]) - N_p((T x)[-n, m])| <= 2",
+        finite_form=(
+            f"{LINE_FORM}: every segment [lo, hi] with -1 <= lo <= hi <= len(T x); {RING_FORM}: "
+            "every segment shorter than the period"
+        ),
+        domain=Domain(boundaries=RING_AND_LINE, a_values=A_SMALL_V2, v_values=V12, max_sites=4),
+        holds=mass_conserved(2),
+        engines=("exhaustive", "random", "symbolic"),
+        symbolic=("mass-conservation",),
     ),
     Claim(
-        "mass-conservation:sharp",
-        "(eq:mass-cons), footnote",
-        "If only nonnegative velocities are considered 1 (instead of 2) would suffice in the "
-        "inequality (eq:mass-cons)",
-        f"as mass-conservation, with the constant 1 ({LINE_FORM}; {RING_FORM})",
-        Domain(RING_AND_LINE, A_SMALL_V2, V12, 4),
-        mass_conserved(1),
-        ("exhaustive", "random", "symbolic"),
-        ("mass-conservation:sharp",),
+        id="mass-conservation:sharp",
+        label="(eq:mass-cons), footnote",
+        sentence=(
+            "If only nonnegative velocities are considered 1 (instead of 2) would suffice in the "
+            "inequality (eq:mass-cons)"
+        ),
+        finite_form=f"as mass-conservation, with the constant 1 ({LINE_FORM}; {RING_FORM})",
+        domain=Domain(boundaries=RING_AND_LINE, a_values=A_SMALL_V2, v_values=V12, max_sites=4),
+        holds=mass_conserved(1),
+        engines=("exhaustive", "random", "symbolic"),
+        symbolic=("mass-conservation:sharp",),
     ),
     Claim(
-        "vel-lim",
-        "Lemma 2.2 (l:vel-lim), proof",
-        "0 <= (i_+ + L(x, i_+, t)) - (i_- + L(x, i_-, t)) <= i_+ - i_- + w v",
-        f"{LINE_FORM}; every pair of neighbours, every t <= 2 (len(x) + ceil(v/a))",
-        line_domain(A_SMALL_V2, V12, 4, a_ok=lambda a: True, v_ok=lambda v: True, jam=False),
-        vel_lim(lambda a, v: w(0, a) * v),
-        ("exhaustive", "random", "symbolic"),
-        ("vel-lim", "vel-lim:v=1"),
+        id="vel-lim",
+        label="Lemma 2.2 (l:vel-lim), proof",
+        sentence="0 <= (i_+ + L(x, i_+, t)) - (i_- + L(x, i_-, t)) <= i_+ - i_- + w v",
+        finite_form=f"{LINE_FORM}; every pair of neighbours, every t <= 2 (len(x) + ceil(v/a))",
+        domain=line_domain(A_SMALL_V2, V12, 4, a_ok=lambda a: True, v_ok=lambda v: True, jam=False),
+        holds=vel_lim(lambda a, v: w(0, a) * v),
+        engines=("exhaustive", "random", "symbolic"),
+        symbolic=("vel-lim", "vel-lim:v=1"),
     ),
     Claim(
-        "vel-lim-corrected",
-        "Lemma 2.2 (l:vel-lim), w v replaced by ceil(v/a) v (docs/ERRATA.md E10)",
-        "0 <= (i_+ + L(x, i_+, t)) - (i_- + L(x, i_-, t)) <= i_+ - i_- + w v, with "
+        id="vel-lim-corrected",
+        label="Lemma 2.2 (l:vel-lim), w v replaced by ceil(v/a) v (docs/ERRATA.md E10)",
+        sentence="0 <= (i_+ + L(x, i_+, t)) - (i_- + L(x, i_-, t)) <= i_+ - i_- + w v, with "
         "ceil(v/a) v in place of w v",
-        f"{LINE_FORM}; every pair of neighbours, every t <= 2 (len(x) + ceil(v/a))",
-        line_domain(A_SMALL_V2, V12, 4, a_ok=lambda a: True, v_ok=lambda v: True, jam=False),
-        vel_lim(lambda a, v: ceil(v / a) * v),
-        ("exhaustive", "random", "symbolic"),
-        ("vel-lim-corrected",),
+        finite_form=f"{LINE_FORM}; every pair of neighbours, every t <= 2 (len(x) + ceil(v/a))",
+        domain=line_domain(A_SMALL_V2, V12, 4, a_ok=lambda a: True, v_ok=lambda v: True, jam=False),
+        holds=vel_lim(lambda a, v: ceil(v / a) * v),
+        engines=("exhaustive", "random", "symbolic"),
+        symbolic=("vel-lim-corrected",),
     ),
     Claim(
-        "num-part",
-        "(eq:num-part)",
-        "From the definition of the weight function it follows that for k <= m we have "
+        id="num-part",
+        label="(eq:num-part)",
+        sentence="From the definition of the weight function it follows that for k <= m we have "
         "N_p(x[k, m]) = ceil(W(x[k, m])/w).",
-        f"{JAM_FORM}; every k from -1 to m, m the jam's leader (docs/ERRATA.md E12)",
-        line_domain(A_WIDE, V1, 5, a_ok=lambda a: True),
-        num_part,
-        ("exhaustive", "random", "symbolic"),
-        ("num-part",),
+        finite_form=f"{JAM_FORM}; every k from -1 to m, m the jam's leader (docs/ERRATA.md E12)",
+        domain=line_domain(A_WIDE, V1, 5, a_ok=lambda a: True),
+        holds=num_part,
+        engines=("exhaustive", "random", "symbolic"),
+        symbolic=("num-part",),
     ),
     Claim(
-        "thm-2.1",
-        "Theorem 2.1 (t:life-time), (eq:life-time-h), (eq:life-cond), (e:life-time)",
-        THM_2_1,
-        f"{JAM_FORM}; for k = -infinity BA is the left tail, W(x[0, m])",
-        line_domain(max_sites=8),
-        theorem_2_1("printed"),
-        ("exhaustive", "random", "symbolic"),
-        ("thm-2.1", "thm-2.1:a<1", "thm-2.1:a<1/2", *grid_checks("thm-2.1")),
-        theorem_2_1_path("printed"),
+        id="thm-2.1",
+        label="Theorem 2.1 (t:life-time), (eq:life-time-h), (eq:life-cond), (e:life-time)",
+        sentence=THM_2_1,
+        finite_form=f"{JAM_FORM}; for k = -infinity BA is the left tail, W(x[0, m])",
+        domain=line_domain(max_sites=8),
+        holds=theorem_2_1("printed"),
+        engines=("exhaustive", "random", "symbolic"),
+        symbolic=("thm-2.1", "thm-2.1:a<1", "thm-2.1:a<1/2", *grid_checks("thm-2.1")),
+        batch=theorem_2_1_path("printed"),
     ),
     Claim(
-        "thm-2.1-shifted-cond",
-        "Theorem 2.1 with (eq:life-cond) shifted: x_{k-1} < 1 - a, x_{k-2} < 1",
-        THM_2_1 + " [with x_{k-1} < 1 - a, x_{k-2} < 1 in place of (eq:life-cond)]",
-        f"{JAM_FORM}; for k = -infinity BA is the left tail, W(x[0, m])",
-        line_domain(max_sites=8),
-        theorem_2_1("shifted"),
-        ("exhaustive", "random", "symbolic"),
-        ("thm-2.1-shifted-cond", "thm-2.1-shifted-cond:a<1/2"),
-        theorem_2_1_path("shifted"),
+        id="thm-2.1-shifted-cond",
+        label="Theorem 2.1 with (eq:life-cond) shifted: x_{k-1} < 1 - a, x_{k-2} < 1",
+        sentence=THM_2_1 + " [with x_{k-1} < 1 - a, x_{k-2} < 1 in place of (eq:life-cond)]",
+        finite_form=f"{JAM_FORM}; for k = -infinity BA is the left tail, W(x[0, m])",
+        domain=line_domain(max_sites=8),
+        holds=theorem_2_1("shifted"),
+        engines=("exhaustive", "random", "symbolic"),
+        symbolic=("thm-2.1-shifted-cond", "thm-2.1-shifted-cond:a<1/2"),
+        batch=theorem_2_1_path("shifted"),
     ),
     Claim(
-        "thm-2.1-corrected",
-        "Theorem 2.1 corrected (docs/ERRATA.md E7): basin from late arrival",
-        "tau(J) = W(x[k, m]), k the largest particle site k <= n whose nearest particle q < k "
-        "arrives late, N_h(x[q, m]) + w(x_q) > W(x[k, m])",
-        JAM_FORM,
-        line_domain(max_sites=5),
-        theorem_2_1("corrected"),
-        ("exhaustive", "random", "symbolic"),
-        ("thm-2.1-corrected", *grid_checks("thm-2.1-corrected")),
-        theorem_2_1_path("corrected"),
+        id="thm-2.1-corrected",
+        label="Theorem 2.1 corrected (docs/ERRATA.md E7): basin from late arrival",
+        sentence=(
+            "tau(J) = W(x[k, m]), k the largest particle site k <= n whose nearest particle q < k "
+            "arrives late, N_h(x[q, m]) + w(x_q) > W(x[k, m])"
+        ),
+        finite_form=JAM_FORM,
+        domain=line_domain(max_sites=5),
+        holds=theorem_2_1("corrected"),
+        engines=("exhaustive", "random", "symbolic"),
+        symbolic=("thm-2.1-corrected", *grid_checks("thm-2.1-corrected")),
+        batch=theorem_2_1_path("corrected"),
     ),
     Claim(
-        "jam-one-change",
-        "Section 2, after (e:jam-def2)",
-        "However, only one such change at a time might happen, and, in particular, a jam "
+        id="jam-one-change",
+        label="Section 2, after (e:jam-def2)",
+        sentence="However, only one such change at a time might happen, and, in particular, a jam "
         "cannot split into several new jams.",
-        f"{JAM_FORM}; read as: per step at most the leader leaves J(t), at most one particle "
-        "joins, every other particle of J(t) stays in J(t+1)",
-        line_domain(),
-        jam_one_change,
-        ("exhaustive", "random"),
+        finite_form=(
+            f"{JAM_FORM}; read as: per step at most the leader leaves J(t), at most one particle "
+            "joins, every other particle of J(t) stays in J(t+1)"
+        ),
+        domain=line_domain(),
+        holds=jam_one_change,
+        engines=("exhaustive", "random"),
     ),
     Claim(
-        "jam-one-change:strict",
-        "Section 2, after (e:jam-def2), strict reading",
-        "However, only one such change at a time might happen",
-        f"{JAM_FORM}; read strictly: the leader leaving and a particle joining never happen "
-        "in the same step",
-        line_domain(),
-        jam_one_change_strict,
-        ("exhaustive", "random"),
+        id="jam-one-change:strict",
+        label="Section 2, after (e:jam-def2), strict reading",
+        sentence="However, only one such change at a time might happen",
+        finite_form=(
+            f"{JAM_FORM}; read strictly: the leader leaving and a particle joining never happen in "
+            "the same step"
+        ),
+        domain=line_domain(),
+        holds=jam_one_change_strict,
+        engines=("exhaustive", "random"),
     ),
     Claim(
-        "ba-first-hole",
-        "Theorem 2.1, proof",
-        "Thus if k < m then the first site k of x[k, m] is occupied by a hole (i.e. x_k < 0)",
-        f"{JAM_FORM}; k by (eq:life-time-h), (eq:life-cond) as printed, when finite",
-        line_domain(),
-        ba_first_hole,
-        ("exhaustive", "random"),
+        id="ba-first-hole",
+        label="Theorem 2.1, proof",
+        sentence=(
+            "Thus if k < m then the first site k of x[k, m] is occupied by a hole (i.e. x_k < 0)"
+        ),
+        finite_form=f"{JAM_FORM}; k by (eq:life-time-h), (eq:life-cond) as printed, when finite",
+        domain=line_domain(),
+        holds=ba_first_hole,
+        engines=("exhaustive", "random"),
     ),
     *(
         Claim(
-            f"ba-{what}:{cond}",
-            "Theorem 2.1, proof" + ("" if cond == "printed" else f" ({cond} basin)"),
-            {
+            id=f"ba-{what}:{cond}",
+            label="Theorem 2.1, proof" + ("" if cond == "printed" else f" ({cond} basin)"),
+            sentence={
                 "shift": "the left boundary of the BA is shifted by 1 position to the right",
                 "weight": "since after each iteration of the map T the weight of the BA "
                 "decreases by 1",
             }[what],
-            f"{JAM_FORM}; one step of the jam's life (J(1) not empty), BA by the {cond} "
-            "reading of Theorem 2.1"
+            finite_form=f"{JAM_FORM}; one step of the jam's life (J(1) not empty), BA by the "
+            f"{cond} reading of Theorem 2.1"
             + ("; both ends finite" if what == "shift" else "; left tails as the footnote"),
-            line_domain(),
-            ba_moves(cond, what),
-            ("exhaustive", "random", *(("symbolic",) if checks else ())),
-            checks,
+            domain=line_domain(),
+            holds=ba_moves(cond, what),
+            engines=("exhaustive", "random", *(("symbolic",) if checks else ())),
+            symbolic=checks,
         )
         for what, cond, checks in (
             ("shift", "printed", ()),
@@ -1094,115 +1112,129 @@ CLAIMS: tuple[Claim, ...] = (
         )
     ),
     Claim(
-        "life-cond-automatic",
-        "Theorem 2.1, proof",
-        "Note also that once we have found the solution to the system (eq:life-time-h), "
+        id="life-cond-automatic",
+        label="Theorem 2.1, proof",
+        sentence="Note also that once we have found the solution to the system (eq:life-time-h), "
         "(eq:life-cond) then for all subsequent time steps the inequalities (eq:life-cond) "
         "will be satisfied automatically",
-        f"{JAM_FORM}; with k the printed basin (finite): x(t)_{{k+t-i}} < 1 - i a, i = 1, 2, "
-        "at every t of the jam's life",
-        line_domain(),
-        life_cond_automatic,
-        ("exhaustive", "random"),
+        finite_form=(
+            f"{JAM_FORM}; with k the printed basin (finite): x(t)_{{k+t-i}} < 1 - i a, i = 1, 2, "
+            "at every t of the jam's life"
+        ),
+        domain=line_domain(),
+        holds=life_cond_automatic,
+        engines=("exhaustive", "random"),
     ),
     Claim(
-        "leader-once-per-w",
-        "Lemma 3.2 (l:hole-per), proof",
-        "according to the dynamics the leading particle in the jam J is becoming free exactly "
-        "once per w time steps",
-        f"{JAM_FORM}; while J lives, successive departures of its leader are exactly w apart",
-        line_domain((HALF, THIRD), a_ok=below_one),
-        leader_once_per_w,
-        ("exhaustive", "random"),
+        id="leader-once-per-w",
+        label="Lemma 3.2 (l:hole-per), proof",
+        sentence=(
+            "according to the dynamics the leading particle in the jam J is becoming free exactly "
+            "once per w time steps"
+        ),
+        finite_form=(
+            f"{JAM_FORM}; while J lives, successive departures of its leader are exactly w apart"
+        ),
+        domain=line_domain((HALF, THIRD), a_ok=below_one),
+        holds=leader_once_per_w,
+        engines=("exhaustive", "random"),
     ),
     Claim(
-        "hole-per",
-        "Lemma 3.2 (l:hole-per)",
-        "Then each hole in x, located originally to the right of J(0), starting from the "
+        id="hole-per",
+        label="Lemma 3.2 (l:hole-per)",
+        sentence="Then each hole in x, located originally to the right of J(0), starting from the "
         "moment of time when this hole meets with the particle that was the leading one in "
         "the jam J(0) will start moving periodically by one position to the left exactly once "
         "per w time steps.",
-        f"{JAM_FORM}; 'never dissolves' read as: for as long as particles of BA(J) "
+        finite_form=f"{JAM_FORM}; 'never dissolves' read as: for as long as particles of BA(J) "
         "(spec.basin_by_dynamics) are still to pass the hole: its j-th move after the meeting "
         "is at t0 + j w, j < |BA(J)|",
-        line_domain((HALF, THIRD), a_ok=below_one, max_sites=4),
-        hole_per_w,
-        ("exhaustive", "random"),
+        domain=line_domain((HALF, THIRD), a_ok=below_one, max_sites=4),
+        holds=hole_per_w,
+        engines=("exhaustive", "random"),
     ),
     Claim(
-        "a>=v:no-growth",
-        "Section 1 (Introduction), a >= v",
-        "It is known that in the case a >= v the asymptotic behavior is much simpler, in "
+        id="a>=v:no-growth",
+        label="Section 1 (Introduction), a >= v",
+        sentence="It is known that in the case a >= v the asymptotic behavior is much simpler, in "
         "particular, only free flowing particles or free flowing holes may show up, and, "
         "moreover, traffic jams cannot grow in time.",
-        f"{JAM_FORM}; |J(t+1)| <= |J(t)| all along the jam's life",
-        line_domain((ONE, F(2), F(3, 2)), V12, 4, a_ok=lambda a: True, v_ok=lambda v: True),
-        no_growth,
-        ("exhaustive", "random"),
+        finite_form=f"{JAM_FORM}; |J(t+1)| <= |J(t)| all along the jam's life",
+        domain=line_domain((ONE, F(2), F(3, 2)), V12, 4, a_ok=lambda a: True, v_ok=lambda v: True),
+        holds=no_growth,
+        engines=("exhaustive", "random"),
     ),
     Claim(
-        "a>=v:only-free",
-        "Section 1 (Introduction), a >= v",
-        "only free flowing particles or free flowing holes may show up",
-        f"{CYCLE_FORM}; in every state of the eventual cycle all particles have velocity 1 or "
-        "every hole has a particle of velocity 1 behind it",
-        Domain(RING, (ONE, F(2), F(3, 2)), V1, 6),
-        only_free,
-        ("exhaustive", "random"),
+        id="a>=v:only-free",
+        label="Section 1 (Introduction), a >= v",
+        sentence="only free flowing particles or free flowing holes may show up",
+        finite_form=(
+            f"{CYCLE_FORM}; in every state of the eventual cycle all particles have velocity 1 or "
+            "every hole has a particle of velocity 1 behind it"
+        ),
+        domain=Domain(boundaries=RING, a_values=(ONE, F(2), F(3, 2)), v_values=V1, max_sites=6),
+        holds=only_free,
+        engines=("exhaustive", "random"),
     ),
     Claim(
-        "fd",
-        "(e:00), Theorem 3.1 (t:FD), Fig. 3",
-        "the limit 'time average velocity' V(x) for an admissible regular configuration x "
+        id="fd",
+        label="(e:00), Theorem 3.1 (t:FD), Fig. 3",
+        sentence="the limit 'time average velocity' V(x) for an admissible regular configuration x "
         "having a density rho is described by the following multivalued function (e:00)",
-        f"{CYCLE_FORM}; V(x) is one of the values of FD(rho(x)) (spec.fundamental_diagram)",
-        ring_domain(instance_ok=has_particles, excluded=NO_EMPTY_RING),
-        fd_holds,
-        ("exhaustive", "random", "symbolic"),
-        ("fd-branches",),
+        finite_form=(
+            f"{CYCLE_FORM}; V(x) is one of the values of FD(rho(x)) (spec.fundamental_diagram)"
+        ),
+        domain=ring_domain(instance_ok=has_particles, excluded=NO_EMPTY_RING),
+        holds=fd_holds,
+        engines=("exhaustive", "random", "symbolic"),
+        symbolic=("fd-branches",),
     ),
     Claim(
-        "ub-free",
-        "Lemma 3.1 (l:ub-free)",
-        "Let v = 1, a <= 1, y in X and let rho_+(y) < gamma_1 := (1 + w v)^{-1}. Then there is "
-        "a configuration x in y^ in which only finite life-time jams may be present.",
-        f"{CYCLE_FORM}; rho < gamma_1 implies not ultimately jammed",
-        ring_domain(),
-        ub_free,
-        ("exhaustive", "random"),
+        id="ub-free",
+        label="Lemma 3.1 (l:ub-free)",
+        sentence=(
+            "Let v = 1, a <= 1, y in X and let rho_+(y) < gamma_1 := (1 + w v)^{-1}. Then there is "
+            "a configuration x in y^ in which only finite life-time jams may be present."
+        ),
+        finite_form=f"{CYCLE_FORM}; rho < gamma_1 implies not ultimately jammed",
+        domain=ring_domain(),
+        holds=ub_free,
+        engines=("exhaustive", "random"),
     ),
     Claim(
-        "vel-jammed",
-        "Lemma 3.3 (l:vel-jammmed)",
-        "Let v = 1, a < 1, x in X and let x be an ultimately jammed configuration. Then "
+        id="vel-jammed",
+        label="Lemma 3.3 (l:vel-jammmed)",
+        sentence="Let v = 1, a < 1, x in X and let x be an ultimately jammed configuration. Then "
         "|V_pm(x) - (1/rho_mp(x) - 1) w^{-1}| <= (1/rho_mp(x) - 1) Reg(x).",
-        f"{CYCLE_FORM}; ultimately jammed implies V = (1/rho - 1)/w",
-        ring_domain(
+        finite_form=f"{CYCLE_FORM}; ultimately jammed implies V = (1/rho - 1)/w",
+        domain=ring_domain(
             (HALF, THIRD), a_ok=below_one, instance_ok=has_particles, excluded=NO_EMPTY_RING
         ),
-        vel_jammed,
-        ("exhaustive", "random"),
+        holds=vel_jammed,
+        engines=("exhaustive", "random"),
     ),
     Claim(
-        "nec-in-many-jams",
-        "Lemma 3.6 (l:nec-in-many-jams)",
-        "The assumption in Lemma 3.3 that the configuration x is ultimately jammed ... is "
+        id="nec-in-many-jams",
+        label="Lemma 3.6 (l:nec-in-many-jams)",
+        sentence="The assumption in Lemma 3.3 that the configuration x is ultimately jammed ... is "
         "always satisfied if (ineq:vel-low) rho_-(x) > gamma_2 := (1 + v)^{-1}.",
-        f"{CYCLE_FORM}; rho > gamma_2 implies ultimately jammed (rings with at least one hole: "
-        "the full ring has no jam at all, docs/ERRATA.md E16)",
-        ring_domain(instance_ok=has_holes_and_particles, excluded=NO_FULL_RING),
-        nec_in_many_jams,
-        ("exhaustive", "random"),
+        finite_form=(
+            f"{CYCLE_FORM}; rho > gamma_2 implies ultimately jammed (rings with at least one hole: "
+            "the full ring has no jam at all, docs/ERRATA.md E16)"
+        ),
+        domain=ring_domain(instance_ok=has_holes_and_particles, excluded=NO_FULL_RING),
+        holds=nec_in_many_jams,
+        engines=("exhaustive", "random"),
     ),
     *(
         Claim(
-            f"thm-3.1{part}",
-            f"Theorem 3.1 (t:FD) ({part})",
-            text,
-            f"{CYCLE_FORM}; {form}",
-            ring_domain(instance_ok=has_particles, excluded=NO_EMPTY_RING),
-            thm_3_1(part),
-            ("exhaustive", "random"),
+            id=f"thm-3.1{part}",
+            label=f"Theorem 3.1 (t:FD) ({part})",
+            sentence=text,
+            finite_form=f"{CYCLE_FORM}; {form}",
+            domain=ring_domain(instance_ok=has_particles, excluded=NO_EMPTY_RING),
+            holds=thm_3_1(part),
+            engines=("exhaustive", "random"),
         )
         for part, text, form in (
             (
@@ -1231,144 +1263,188 @@ CLAIMS: tuple[Claim, ...] = (
         )
     ),
     Claim(
-        "thm-3.1b:holes",
-        "Theorem 3.1 (t:FD) (b), rings with a hole (docs/ERRATA.md E16)",
-        "(b) rho_-(x) > gamma_1 and x is not ultimately jammed (hence rho_-(x) < gamma_2) then "
-        "V(x) = v [for configurations with holes arbitrarily far right]",
-        f"{CYCLE_FORM}; rho > gamma_1, not ultimately jammed -> V = 1, on rings with at least "
-        "one hole; 'not ultimately jammed' is decided from the life-times of the jams of x, "
-        "V from the cycle, so the check is not 'V = 1 implies V = 1'",
-        ring_domain(instance_ok=has_holes_and_particles, excluded=NO_FULL_RING),
-        thm_3_1("b"),
-        ("exhaustive", "random"),
+        id="thm-3.1b:holes",
+        label="Theorem 3.1 (t:FD) (b), rings with a hole (docs/ERRATA.md E16)",
+        sentence=(
+            "(b) rho_-(x) > gamma_1 and x is not ultimately jammed (hence rho_-(x) < gamma_2) then "
+            "V(x) = v [for configurations with holes arbitrarily far right]"
+        ),
+        finite_form=(
+            f"{CYCLE_FORM}; rho > gamma_1, not ultimately jammed -> V = 1, on rings with at least "
+            "one hole; 'not ultimately jammed' is decided from the life-times of the jams of x, V "
+            "from the cycle, so the check is not 'V = 1 implies V = 1'"
+        ),
+        domain=ring_domain(instance_ok=has_holes_and_particles, excluded=NO_FULL_RING),
+        holds=thm_3_1("b"),
+        engines=("exhaustive", "random"),
     ),
     Claim(
-        "lemma-3.8",
-        "Lemma 3.8 (l:01--10), its construction",
-        "the block B_{k+1} corresponds to a jam of length l_{k+1} and ... all particles to the "
-        "left of this jam lie in the segment x[1, n_k] ... Therefore by Theorem 2.1 all these "
-        "particles belong to the basin of attraction of this jam and hence will join it",
-        f"{LINE_FORM}; the construction's first blocks B_1 = 1 particle, B_2 = w holes, "
-        "B_3 = w^(1+w) particles (when they fit in max_sites); every particle left of B_3 is "
-        "in its basin (spec.basin_by_dynamics)",
-        Domain(
-            LINE,
-            (HALF, THIRD, F(1, 4)),
-            V1,
-            90,
-            below_one,
-            is_one,
-            True,
+        id="lemma-3.8",
+        label="Lemma 3.8 (l:01--10), its construction",
+        sentence=(
+            "the block B_{k+1} corresponds to a jam of length l_{k+1} and ... all particles to the "
+            "left of this jam lie in the segment x[1, n_k] ... Therefore by Theorem 2.1 all these "
+            "particles belong to the basin of attraction of this jam and hence will join it"
+        ),
+        finite_form=(
+            f"{LINE_FORM}; the construction's first blocks B_1 = 1 particle, B_2 = w holes, B_3 = "
+            "w^(1+w) particles (when they fit in max_sites); every particle left of B_3 is in its "
+            "basin (spec.basin_by_dynamics)"
+        ),
+        domain=Domain(
+            boundaries=LINE,
+            a_values=(HALF, THIRD, F(1, 4)),
+            v_values=V1,
+            max_sites=90,
+            a_ok=below_one,
+            v_ok=is_one,
+            jam_claim=True,
             construction=lemma_3_7_construction,
         ),
-        lemma_3_7,
-        ("exhaustive",),
+        holds=lemma_3_7,
+        engines=("exhaustive",),
     ),
     Claim(
-        "thm-4.1-count",
-        "Theorem 4.1 (t:instability), proof",
-        "by Theorem 2.1 we have N = W(y[n_i - N + 1, n_i]) + [W(y[n_i - N + 1, n_i])/w] = w M + M",
-        f"{JAM_FORM}; for jams led by a particle of velocity 0, N = m - k + 1 sites and M "
-        "particles of the printed basin x[k, m]",
-        line_domain(A_BELOW_1, a_ok=below_one),
-        thm_4_1_count,
-        ("exhaustive", "random", "symbolic"),
-        ("thm-4.1-count",),
+        id="thm-4.1-count",
+        label="Theorem 4.1 (t:instability), proof",
+        sentence=(
+            "by Theorem 2.1 we have N = W(y[n_i - N + 1, n_i]) + [W(y[n_i - N + 1, n_i])/w] = w M "
+            "+ M"
+        ),
+        finite_form=(
+            f"{JAM_FORM}; for jams led by a particle of velocity 0, N = m - k + 1 sites and M "
+            "particles of the printed basin x[k, m]"
+        ),
+        domain=line_domain(A_BELOW_1, a_ok=below_one),
+        holds=thm_4_1_count,
+        engines=("exhaustive", "random", "symbolic"),
+        symbolic=("thm-4.1-count",),
     ),
     Claim(
-        "thm-4.1",
-        "Theorem 4.1 (t:instability), its construction",
-        "Since tilde n_i is the point of a local maximum, the site tilde n_i is the leading "
-        "point of some jam in y. Our claim is that the BA of this jam covers the entire segment "
-        "[tilde n_{i-1} + 1, tilde n_i].",
-        f"{LINE_FORM}; every free window of the paper's sites 1..L (holes and particles of "
-        "velocity 1, so V = 1; leading holes kept, the last site a particle; L = max_sites, "
-        "two fewer for a = 1/3, 1/4); the n_i and n~_i of the proof with the local maxima of "
-        "S_{k,l} above gamma_1 (spec.constructions.instability_sites); y = x with velocity 0 "
-        "at every n~_i; for every i, n~_i leads a jam of y whose basin "
-        "(spec.basin_by_dynamics) holds every particle of [n~_{i-1} + 1, n~_i]",
-        Domain(
-            LINE,
-            A_BELOW_1,
-            V1,
-            16,
-            below_one,
-            is_one,
+        id="thm-4.1",
+        label="Theorem 4.1 (t:instability), its construction",
+        sentence=(
+            "Since tilde n_i is the point of a local maximum, the site tilde n_i is the leading "
+            "point of some jam in y. Our claim is that the BA of this jam covers the entire "
+            "segment [tilde n_{i-1} + 1, tilde n_i]."
+        ),
+        finite_form=(
+            f"{LINE_FORM}; every free window of the paper's sites 1..L (holes and particles of "
+            "velocity 1, so V = 1; leading holes kept, the last site a particle; L = max_sites, "
+            "two fewer for a = 1/3, 1/4); the n_i and n~_i of the proof with the local maxima of "
+            f"S_{{k,l}} above gamma_1 (spec.constructions.instability_sites); y = x with velocity "
+            "0 at every n~_i; for every i, n~_i leads a jam of y whose basin "
+            f"(spec.basin_by_dynamics) holds every particle of [n~_{{i-1}} + 1, n~_i]"
+        ),
+        domain=Domain(
+            boundaries=LINE,
+            a_values=A_BELOW_1,
+            v_values=V1,
+            max_sites=16,
+            a_ok=below_one,
+            v_ok=is_one,
             construction=free_windows,
             fewer_sites=FEWER_4_1,
         ),
-        instability,
-        ("exhaustive", "random"),
+        holds=instability,
+        engines=("exhaustive", "random"),
     ),
     Claim(
-        "thm-4.2",
-        "Theorem 4.2 (t:stability), its block configuration and constants A, B",
-        "Choose positive integers N, M large enough such that gamma_1 < M/(N+M) < gamma_2 and "
-        "consider a spatially periodic configuration x whose main period x[1, N+M] consists of "
-        "N consecutive holes and M consecutive particles having zero velocities ... A := "
-        "[((w+1) rho - 1)/(w - 1) B] ... B := 2k(N+M) ... if a configuration y differs from x "
-        "at most at A sites in any segment of length B then y is also regular",
-        f"{CYCLE_FORM}; k = 1: every admissible ring of length B = 2(N+M) <= max_sites that "
-        "differs from the block configuration x in at most A sites (changed sites on the grid "
-        "of multiples of 1/q), x itself ultimately jammed and A >= 1, is ultimately jammed",
-        Domain(
-            RING,
-            (THIRD, HALF),
-            V1,
-            10,
-            below_one,
-            is_one,
+        id="thm-4.2",
+        label="Theorem 4.2 (t:stability), its block configuration and constants A, B",
+        sentence=(
+            "Choose positive integers N, M large enough such that gamma_1 < M/(N+M) < gamma_2 and "
+            "consider a spatially periodic configuration x whose main period x[1, N+M] consists of "
+            "N consecutive holes and M consecutive particles having zero velocities ... A := "
+            "[((w+1) rho - 1)/(w - 1) B] ... B := 2k(N+M) ... if a configuration y differs from x "
+            "at most at A sites in any segment of length B then y is also regular"
+        ),
+        finite_form=(
+            f"{CYCLE_FORM}; k = 1: every admissible ring of length B = 2(N+M) <= max_sites that "
+            "differs from the block configuration x in at most A sites (changed sites on the grid "
+            "of multiples of 1/q), x itself ultimately jammed and A >= 1, is ultimately jammed"
+        ),
+        domain=Domain(
+            boundaries=RING,
+            a_values=(THIRD, HALF),
+            v_values=V1,
+            max_sites=10,
+            a_ok=below_one,
+            v_ok=is_one,
             construction=stability_construction,
         ),
-        stability,
-        ("exhaustive", "random"),
+        holds=stability,
+        engines=("exhaustive", "random"),
     ),
     Claim(
-        "jam-growth",
-        "Section 4, after Theorem 4.2",
-        "after each iteration a new particle joins this jam from the left while only once per "
-        "two iterations the leading particle leaves the jam, which proves its linear growth",
-        f"{LINE_FORM}; velocity 1 on the even sites 0..2K, 0 at site 2K (2K + 1 <= max_sites); "
-        "for "
-        "t < K one particle joins per step and the leader leaves at every second step",
-        Domain(LINE, (HALF,), V1, 25, jam_claim=True, construction=growth_construction),
-        linear_growth,
-        ("exhaustive",),
+        id="jam-growth",
+        label="Section 4, after Theorem 4.2",
+        sentence=(
+            "after each iteration a new particle joins this jam from the left while only once per "
+            "two iterations the leading particle leaves the jam, which proves its linear growth"
+        ),
+        finite_form=(
+            f"{LINE_FORM}; velocity 1 on the even sites 0..2K, 0 at site 2K (2K + 1 <= max_sites); "
+            "for t < K one particle joins per step and the leader leaves at every second step"
+        ),
+        domain=Domain(
+            boundaries=LINE,
+            a_values=(HALF,),
+            v_values=V1,
+            max_sites=25,
+            jam_claim=True,
+            construction=growth_construction,
+        ),
+        holds=linear_growth,
+        engines=("exhaustive",),
     ),
     *(
         Claim(
-            f"signed-nonnegative:{reading}",
-            "Section 1, before (e:adm-pos)",
-            "Due to the constant acceleration after a finite time (of order v/a) all particles "
-            "will start moving in the same (positive) direction.",
-            "signed configurations (spec.signed_step, reading "
+            id=f"signed-nonnegative:{reading}",
+            label="Section 1, before (e:adm-pos)",
+            sentence=(
+                "Due to the constant acceleration after a finite time (of order v/a) all particles "
+                "will start moving in the same (positive) direction."
+            ),
+            finite_form="signed configurations (spec.signed_step, reading "
             f"'{reading}') of at most max_sites particles in a window of 2 max_sites sites; "
             "every velocity is >= 0 after at most ceil(v/a) steps",
-            Domain(
-                LINE,
-                (HALF, THIRD, ONE),
-                V12,
-                2,
+            domain=Domain(
+                boundaries=LINE,
+                a_values=(HALF, THIRD, ONE),
+                v_values=V12,
+                max_sites=2,
                 signed=True,
                 instance_ok=signed_ok,
             ),
-            signed_nonnegative(reading),
-            ("exhaustive", "random"),
+            holds=signed_nonnegative(reading),
+            engines=("exhaustive", "random"),
         )
         for reading in ("figure", "literal")
     ),
     *(
         Claim(
-            f"signed-adm-preservation:{reading}",
-            "(e:adm) after (e:dyn-adm1)-(e:adm-cor2)",
-            "It is straightforward to check that after these corrections the configuration of "
-            "particles becomes admissible.",
-            f"signed configurations (spec.signed_step, reading '{reading}'); the step is "
-            "admissible (e:adm)",
-            Domain(LINE, (HALF, THIRD, ONE), V1, 2, signed=True, instance_ok=signed_ok),
-            signed_adm(reading),
-            ("exhaustive", "random", "symbolic"),
-            (f"signed-adm-preservation:{reading}", f"signed-collision:{reading}"),
+            id=f"signed-adm-preservation:{reading}",
+            label="(e:adm) after (e:dyn-adm1)-(e:adm-cor2)",
+            sentence=(
+                "It is straightforward to check that after these corrections the configuration of "
+                "particles becomes admissible."
+            ),
+            finite_form=(
+                f"signed configurations (spec.signed_step, reading '{reading}'); the step is "
+                "admissible (e:adm)"
+            ),
+            domain=Domain(
+                boundaries=LINE,
+                a_values=(HALF, THIRD, ONE),
+                v_values=V1,
+                max_sites=2,
+                signed=True,
+                instance_ok=signed_ok,
+            ),
+            holds=signed_adm(reading),
+            engines=("exhaustive", "random", "symbolic"),
+            symbolic=(f"signed-adm-preservation:{reading}", f"signed-collision:{reading}"),
         )
         for reading in ("figure", "literal")
     ),
@@ -1376,16 +1452,27 @@ CLAIMS: tuple[Claim, ...] = (
 
 CLAIMS += (
     Claim(
-        "mass-conservation:signed",
-        "(eq:mass-cons), footnote: velocities of both signs",
-        "but in order to be valid in the original setting with velocities of both signs we "
-        "put 2 here",
-        "signed configurations (spec.signed_step, reading 'figure'); every segment of the "
-        "sites involved changes its number of particles by at most 2",
-        Domain(LINE, (HALF, THIRD, ONE), V1, 2, signed=True, instance_ok=signed_ok),
-        signed_mass,
-        ("exhaustive", "random", "symbolic"),
-        ("mass-conservation:signed",),
+        id="mass-conservation:signed",
+        label="(eq:mass-cons), footnote: velocities of both signs",
+        sentence=(
+            "but in order to be valid in the original setting with velocities of both signs we put "
+            "2 here"
+        ),
+        finite_form=(
+            "signed configurations (spec.signed_step, reading 'figure'); every segment of the "
+            "sites involved changes its number of particles by at most 2"
+        ),
+        domain=Domain(
+            boundaries=LINE,
+            a_values=(HALF, THIRD, ONE),
+            v_values=V1,
+            max_sites=2,
+            signed=True,
+            instance_ok=signed_ok,
+        ),
+        holds=signed_mass,
+        engines=("exhaustive", "random", "symbolic"),
+        symbolic=("mass-conservation:signed",),
     ),
 )
 
@@ -1654,58 +1741,78 @@ SENSITIVITY: dict[str, tuple[Callable[[Instance], bool], Variant]] = {
     "adm-preservation": (
         crowded,
         Variant(
-            "margin+1",
-            OFF_BY_ONE,
-            "T x satisfies i + [x_i] + 1 < i_+ (one more site)",
-            lambda i: admissible_with_margin(step(i.config, i.a, i.v, i.boundary), i.boundary),
+            name="margin+1",
+            kind=OFF_BY_ONE,
+            text="T x satisfies i + [x_i] + 1 < i_+ (one more site)",
+            holds=lambda i: admissible_with_margin(
+                step(i.config, i.a, i.v, i.boundary), i.boundary
+            ),
         ),
     ),
     "order-and-collision": (
         crowded,
         Variant(
-            "move+1",
-            OFF_BY_ONE,
-            "every particle can be moved rear first by [x_i] + 1 sites "
+            name="move+1",
+            kind=OFF_BY_ONE,
+            text="every particle can be moved rear first by [x_i] + 1 sites "
             "without collision (i + [x_i] + 1 < i_+)",
-            lambda i: admissible_with_margin(i.config, i.boundary),
+            holds=lambda i: admissible_with_margin(i.config, i.boundary),
         ),
     ),
     "mass-conservation": (
         some_particle_moves,
         Variant(
-            "bound-0",
-            OFF_BY_ONE,
-            "the bound 2 replaced by 0 (the sharp bound 1 holds: mass-conservation:sharp)",
-            mass_conserved(0),
+            name="bound-0",
+            kind=OFF_BY_ONE,
+            text="the bound 2 replaced by 0 (the sharp bound 1 holds: mass-conservation:sharp)",
+            holds=mass_conserved(0),
         ),
     ),
     "mass-conservation:sharp": (
         some_particle_moves,
-        Variant("bound-0", OFF_BY_ONE, "the bound 1 replaced by 0", mass_conserved(0)),
+        Variant(
+            name="bound-0",
+            kind=OFF_BY_ONE,
+            text="the bound 1 replaced by 0",
+            holds=mass_conserved(0),
+        ),
     ),
     "vel-lim": (
         two_particles,
         Variant(
-            "bound-1", OFF_BY_ONE, "w v replaced by w v - 1", vel_lim(lambda a, v: w(0, a) * v - 1)
+            name="bound-1",
+            kind=OFF_BY_ONE,
+            text="w v replaced by w v - 1",
+            holds=vel_lim(lambda a, v: w(0, a) * v - 1),
         ),
     ),
     "vel-lim-corrected": (
         two_particles,
         Variant(
-            "bound-1",
-            OFF_BY_ONE,
-            "ceil(v/a) v replaced by ceil(v/a) v - 1",
-            vel_lim(lambda a, v: ceil(v / a) * v - 1),
+            name="bound-1",
+            kind=OFF_BY_ONE,
+            text="ceil(v/a) v replaced by ceil(v/a) v - 1",
+            holds=vel_lim(lambda a, v: ceil(v / a) * v - 1),
         ),
     ),
     "num-part": (
         lambda i: n_particles(i.config, 0, jam_of(i)[1]) >= 2,
-        Variant("floor", OFF_BY_ONE, "ceil(W/w) replaced by floor(W/w)", num_part_floor),
+        Variant(
+            name="floor",
+            kind=OFF_BY_ONE,
+            text="ceil(W/w) replaced by floor(W/w)",
+            holds=num_part_floor,
+        ),
     ),
     **{
         cid: (
             particle_behind,
-            Variant("tau+1", OFF_BY_ONE, "tau(J) = W(BA(J)) + 1", theorem_2_1_plus_one(cond)),
+            Variant(
+                name="tau+1",
+                kind=OFF_BY_ONE,
+                text="tau(J) = W(BA(J)) + 1",
+                holds=theorem_2_1_plus_one(cond),
+            ),
         )
         for cid, cond in (
             ("thm-2.1", "printed"),
@@ -1716,215 +1823,251 @@ SENSITIVITY: dict[str, tuple[Callable[[Instance], bool], Variant]] = {
     "jam-one-change": (
         lives_a_step,
         Variant(
-            "strict",
-            STRONGER,
-            "the leader leaving and a particle joining never happen in "
+            name="strict",
+            kind=STRONGER,
+            text="the leader leaving and a particle joining never happen in "
             "the same step (jam-one-change:strict, docs/ERRATA.md E15)",
-            jam_one_change_strict,
+            holds=jam_one_change_strict,
         ),
     ),
     "jam-one-change:strict": (
         lives_a_step,
         Variant(
-            "no-change", STRONGER, "no particle leaves or joins in any step", jam_never_changes
+            name="no-change",
+            kind=STRONGER,
+            text="no particle leaves or joins in any step",
+            holds=jam_never_changes,
         ),
     ),
     "ba-first-hole": (
         basin_inside,
         Variant(
-            "two-holes",
-            OFF_BY_ONE,
-            "the first two sites k, k + 1 of x[k, m] are holes",
-            ba_first_two_holes,
+            name="two-holes",
+            kind=OFF_BY_ONE,
+            text="the first two sites k, k + 1 of x[k, m] are holes",
+            holds=ba_first_two_holes,
         ),
     ),
     "ba-shift:printed": (
         both(lives_a_step, basin_inside),
-        Variant("shift-2", OFF_BY_ONE, "shifted by 2 positions", ba_moves("printed", "shift", 2)),
+        Variant(
+            name="shift-2",
+            kind=OFF_BY_ONE,
+            text="shifted by 2 positions",
+            holds=ba_moves("printed", "shift", 2),
+        ),
     ),
     "ba-weight:printed": (
         lives_a_step,
         Variant(
-            "weight-2", OFF_BY_ONE, "the weight decreases by 2", ba_moves("printed", "weight", 2)
+            name="weight-2",
+            kind=OFF_BY_ONE,
+            text="the weight decreases by 2",
+            holds=ba_moves("printed", "weight", 2),
         ),
     ),
     "ba-weight:corrected": (
         lives_a_step,
         Variant(
-            "weight-2", OFF_BY_ONE, "the weight decreases by 2", ba_moves("corrected", "weight", 2)
+            name="weight-2",
+            kind=OFF_BY_ONE,
+            text="the weight decreases by 2",
+            holds=ba_moves("corrected", "weight", 2),
         ),
     ),
     "life-cond-automatic": (
         both(lives_a_step, basin_inside),
         Variant(
-            "i<=3",
-            ADDED,
-            "the inequalities for i = 1, 2, 3",
-            lambda i: life_cond_automatic(i, (1, 2, 3)),
+            name="i<=3",
+            kind=ADDED,
+            text="the inequalities for i = 1, 2, 3",
+            holds=lambda i: life_cond_automatic(i, (1, 2, 3)),
         ),
     ),
     "leader-once-per-w": (
         two_departures,
-        Variant("w+1", OFF_BY_ONE, "departures w + 1 apart", lambda i: leader_once_per_w(i, 1)),
+        Variant(
+            name="w+1",
+            kind=OFF_BY_ONE,
+            text="departures w + 1 apart",
+            holds=lambda i: leader_once_per_w(i, 1),
+        ),
     ),
     "hole-per": (
         holes_to_pass,
         Variant(
-            "w+1", OFF_BY_ONE, "the hole moves once per w + 1 steps", lambda i: hole_per_w(i, 1)
+            name="w+1",
+            kind=OFF_BY_ONE,
+            text="the hole moves once per w + 1 steps",
+            holds=lambda i: hole_per_w(i, 1),
         ),
     ),
     "a>=v:no-growth": (
         both(lives_a_step, particle_behind),
         Variant(
-            "strict",
-            STRICT,
-            "|J(t+1)| < |J(t)|",
-            strict_decrease,
+            name="strict",
+            kind=STRICT,
+            text="|J(t+1)| < |J(t)|",
+            holds=strict_decrease,
         ),
     ),
     "a>=v:only-free": (
         both(has_holes_and_particles, not_free),
         Variant(
-            "particles-only",
-            DROPPED,
-            "only free flowing particles (the free holes dropped): "
+            name="particles-only",
+            kind=DROPPED,
+            text="only free flowing particles (the free holes dropped): "
             "every particle has velocity 1 in every state of the cycle",
-            only_free_particles,
+            holds=only_free_particles,
         ),
     ),
     "fd": (
         both(has_particles, not_free),
         Variant(
-            "no-upper",
-            DROPPED,
-            "the indicator term dropped: V = min{v, (1/rho - 1)/w}",
-            fd_lower_only,
-            RING_ENLARGED,
+            name="no-upper",
+            kind=DROPPED,
+            text="the indicator term dropped: V = min{v, (1/rho - 1)/w}",
+            holds=fd_lower_only,
+            enlarged=RING_ENLARGED,
         ),
     ),
     "ub-free": (
         both(rho_below_gamma1, not_free),
         Variant(
-            "gamma2",
-            MOVED,
-            "rho < gamma_2 (in place of gamma_1) implies not ultimately jammed",
-            lambda i: density(i.config) >= gamma2(i.v) or not ultimately_jammed(i),
-            ring_enlarged("the full ring was searched already"),
+            name="gamma2",
+            kind=MOVED,
+            text="rho < gamma_2 (in place of gamma_1) implies not ultimately jammed",
+            holds=lambda i: density(i.config) >= gamma2(i.v) or not ultimately_jammed(i),
+            enlarged=ring_enlarged("the full ring was searched already"),
         ),
     ),
     "vel-jammed": (
         ultimately_jammed,
         Variant(
-            "w+1",
-            OFF_BY_ONE,
-            "V = (1/rho - 1)/(w + 1)",
-            lambda i: not ultimately_jammed(i) or ring_velocity(i) == lower_branch_w_plus_one(i),
-            RING_ENLARGED,
+            name="w+1",
+            kind=OFF_BY_ONE,
+            text="V = (1/rho - 1)/(w + 1)",
+            holds=lambda i: (
+                not ultimately_jammed(i) or ring_velocity(i) == lower_branch_w_plus_one(i)
+            ),
+            enlarged=RING_ENLARGED,
         ),
     ),
     "nec-in-many-jams": (
         rho_above_gamma2,
         Variant(
-            ">=",
-            LOOSE,
-            "rho >= gamma_2 implies ultimately jammed",
-            lambda i: density(i.config) < gamma2(i.v) or ultimately_jammed(i),
-            RING_ENLARGED_HOLES,
+            name=">=",
+            kind=LOOSE,
+            text="rho >= gamma_2 implies ultimately jammed",
+            holds=lambda i: density(i.config) < gamma2(i.v) or ultimately_jammed(i),
+            enlarged=RING_ENLARGED_HOLES,
         ),
     ),
     "thm-3.1a": (
         both(rho_below_gamma1, not_free),
         Variant(
-            "gamma2",
-            MOVED,
-            "rho < gamma_2 (in place of gamma_1) -> V = 1 (rho <= gamma_1 "
+            name="gamma2",
+            kind=MOVED,
+            text="rho < gamma_2 (in place of gamma_1) -> V = 1 (rho <= gamma_1 "
             "would survive: both branches meet there, V = 1)",
-            thm_3_1_variant("a"),
-            RING_ENLARGED,
+            holds=thm_3_1_variant("a"),
+            enlarged=RING_ENLARGED,
         ),
     ),
     "thm-3.1b": (
         both(rho_above_gamma1, lambda i: not ultimately_jammed(i), not_free),
         Variant(
-            "free-at-0",
-            STRONGER,
-            "not ultimately jammed -> x has no particle slower than v at t = 0",
-            thm_3_1_variant("b"),
-            RING_ENLARGED,
+            name="free-at-0",
+            kind=STRONGER,
+            text="not ultimately jammed -> x has no particle slower than v at t = 0",
+            holds=thm_3_1_variant("b"),
+            enlarged=RING_ENLARGED,
         ),
     ),
     "thm-3.1b:holes": (
         both(rho_above_gamma1, lambda i: not ultimately_jammed(i), not_free),
         Variant(
-            "free-at-0",
-            STRONGER,
-            "not ultimately jammed -> x has no particle slower than v at "
+            name="free-at-0",
+            kind=STRONGER,
+            text="not ultimately jammed -> x has no particle slower than v at "
             "t = 0 (killed only by rings whose jams all dissolve)",
-            thm_3_1_variant("b"),
-            RING_ENLARGED_HOLES,
+            holds=thm_3_1_variant("b"),
+            enlarged=RING_ENLARGED_HOLES,
         ),
     ),
     "thm-3.1c": (
         both(rho_above_gamma1, ultimately_jammed),
-        Variant("w+1", OFF_BY_ONE, "V = (1/rho - 1)/(w + 1)", thm_3_1_variant("c"), RING_ENLARGED),
+        Variant(
+            name="w+1",
+            kind=OFF_BY_ONE,
+            text="V = (1/rho - 1)/(w + 1)",
+            holds=thm_3_1_variant("c"),
+            enlarged=RING_ENLARGED,
+        ),
     ),
     "thm-3.1d": (
         rho_above_gamma2,
         Variant(
-            ">=", LOOSE, "rho >= gamma_2 -> V = (1/rho - 1)/w", thm_3_1_variant("d"), RING_ENLARGED
+            name=">=",
+            kind=LOOSE,
+            text="rho >= gamma_2 -> V = (1/rho - 1)/w",
+            holds=thm_3_1_variant("d"),
+            enlarged=RING_ENLARGED,
         ),
     ),
     "lemma-3.8": (
         particle_behind,
         Variant(
-            "negated",
-            "conclusion negated (two instances, the construction has no free parameter)",
-            "no particle left of B_3 is in its basin",
-            lemma_3_8_negated,
+            name="negated",
+            kind="conclusion negated (two instances, the construction has no free parameter)",
+            text="no particle left of B_3 is in its basin",
+            holds=lemma_3_8_negated,
         ),
     ),
     "thm-4.1-count": (
         leader_at_rest_with_basin,
-        Variant("N+1", OFF_BY_ONE, "N = w M + M + 1", thm_4_1_count_plus_one),
+        Variant(name="N+1", kind=OFF_BY_ONE, text="N = w M + M + 1", holds=thm_4_1_count_plus_one),
     ),
     "thm-4.1": (
         instability_nontrivial,
         Variant(
-            "left-end-1",
-            OFF_BY_ONE,
-            "the BA covers [n~_{i-1}, n~_i] (the particle stopped at n~_{i-1} too)",
-            instability_one_site_more,
-            "free windows of up to 16 sites (14 at a = 1/3, 1/4) from the paper's site 1, were "
-            "windows of up to 7 sites starting with a particle, where n_1 was always the first "
-            "site (nonvacuous 0); the variant is refuted at 3 sites",
+            name="left-end-1",
+            kind=OFF_BY_ONE,
+            text="the BA covers [n~_{i-1}, n~_i] (the particle stopped at n~_{i-1} too)",
+            holds=instability_one_site_more,
+            enlarged=(
+                "free windows of up to 16 sites (14 at a = 1/3, 1/4) from the paper's site 1, were "
+                "windows of up to 7 sites starting with a particle, where n_1 was always the first "
+                "site (nonvacuous 0); the variant is refuted at 3 sites"
+            ),
         ),
     ),
     "thm-4.2": (
         not_a_centre,
         Variant(
-            "same-V",
-            STRONGER,
-            "y is ultimately jammed with V(y) = (1/rho(y) - 1)/w",
-            stability_same_velocity,
+            name="same-V",
+            kind=STRONGER,
+            text="y is ultimately jammed with V(y) = (1/rho(y) - 1)/w",
+            holds=stability_same_velocity,
         ),
     ),
     "jam-growth": (
         lambda i: len(i.config) >= 5,
         Variant(
-            "every-step",
-            OFF_BY_ONE,
-            "the leader leaves at every step (once per 1, not 2)",
-            growth_every_step,
+            name="every-step",
+            kind=OFF_BY_ONE,
+            text="the leader leaves at every step (once per 1, not 2)",
+            holds=growth_every_step,
         ),
     ),
     **{
         f"signed-nonnegative:{r}": (
             negative_velocity,
             Variant(
-                "steps-1",
-                OFF_BY_ONE,
-                "after at most ceil(v/a) - 1 steps",
-                signed_one_step_sooner(r),
+                name="steps-1",
+                kind=OFF_BY_ONE,
+                text="after at most ceil(v/a) - 1 steps",
+                holds=signed_one_step_sooner(r),
             ),
         )
         for r in ("figure", "literal")
@@ -1933,10 +2076,10 @@ SENSITIVITY: dict[str, tuple[Callable[[Instance], bool], Variant]] = {
         f"signed-adm-preservation:{r}": (
             negative_velocity,
             Variant(
-                "nonnegative",
-                STRONGER,
-                "the step is admissible and every velocity is >= 0",
-                signed_adm_and_nonnegative(r),
+                name="nonnegative",
+                kind=STRONGER,
+                text="the step is admissible and every velocity is >= 0",
+                holds=signed_adm_and_nonnegative(r),
             ),
         )
         for r in ("figure", "literal")
@@ -1944,10 +2087,10 @@ SENSITIVITY: dict[str, tuple[Callable[[Instance], bool], Variant]] = {
     "mass-conservation:signed": (
         negative_velocity,
         Variant(
-            "bound-1",
-            OFF_BY_ONE,
-            "the bound 2 replaced by 1 (the nonnegative case's)",
-            lambda i: signed_mass(i, 1),
+            name="bound-1",
+            kind=OFF_BY_ONE,
+            text="the bound 2 replaced by 1 (the nonnegative case's)",
+            holds=lambda i: signed_mass(i, 1),
         ),
     ),
 }
