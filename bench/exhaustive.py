@@ -33,16 +33,17 @@ import time
 from fractions import Fraction
 
 import numpy as np
-from blank_traffic.paper import claims, registry
+from blank_traffic.paper import claims
 from blank_traffic.paper.claims import Claim, Domain
+from blank_traffic.paper.registry import section2
 from blank_traffic.search import enumerate as en
 from blank_traffic.search import exhaustive as ex
 from blank_traffic.search import kernels
 from blank_traffic.search import suffix as sx
 
 #: Theorem 2.1 printed and corrected, by the spec (the registry's predicates)
-printed = registry.theorem_2_1("printed")
-corrected = registry.theorem_2_1("corrected")
+printed = section2.theorem_2_1("printed")
+corrected = section2.theorem_2_1("corrected")
 
 DOMAIN = Domain(("line",), (Fraction(1, 2),), (Fraction(1),), 8, jam_claim=True)
 CLAIMS = {

@@ -18,8 +18,8 @@ from fractions import Fraction
 from math import ceil
 
 from blank_traffic import diagram, spec
-from blank_traffic.paper import registry
 from blank_traffic.paper.claims import Instance
+from blank_traffic.paper.registry import common, section4
 from blank_traffic.search.registry import BY_ID
 from blank_traffic.spec import HOLE, Config, ModelError
 from blank_traffic.spec.jams import basin_by_equation
@@ -782,7 +782,7 @@ def life_cond_values(x: Config, k: int, acc: Fraction, t: int) -> tuple[str, str
     """The two sides of (eq:life-cond) x_{k-i} < 1 - i a, i = 1, 2, at the boundary k of
     x(t): the values only; the printed algorithm (spec) and the claim decide."""
     sides = "; ".join(
-        f"x_{k - i} = {registry.at(x, k - i)}, 1 - {i if i > 1 else ''}a = {1 - i * acc}"
+        f"x_{k - i} = {common.at(x, k - i)}, 1 - {i if i > 1 else ''}a = {1 - i * acc}"
         for i in (1, 2)
     )
     what = f"(eq:life-cond) at t = {t}, k{' + 1' if t else ''} = {k}: x_{k - 1} < 1 - a, "
@@ -861,9 +861,9 @@ def compute_ba_moves(e: Example) -> Result:
     result = Result(paper, rows, spec_heading="the spec (Theorem 2.1 as printed)")
     inst = instance(e)
     third = instance(e, a="1/3")
-    (y0, j0), (y1, j1) = registry.history(third, 1)[:2]
-    t0 = registry.basin_weight(y0, *j0, third.a, "printed")
-    t1 = registry.basin_weight(y1, *j1, third.a, "printed")
+    (y0, j0), (y1, j1) = common.history(third, 1)[:2]
+    t0 = common.basin_weight(y0, *j0, third.a, "printed")
+    t1 = common.basin_weight(y1, *j1, third.a, "printed")
     result.facts += [
         ("BA(J(0)) by Theorem 2.1 as printed, W", "", f"{k_text(k0, m0)}, W = {w0}"),
         ("tau(J) = W(BA(J))", str(w0), str(spec.lifetime(x, *e.jam, e.a, e.v))),
@@ -908,7 +908,7 @@ def compute_one_change(e: Example) -> Result:
     """E15: J(t) step by step; the steps where the leader leaves and a particle joins."""
     assert e.jam is not None
     inst = instance(e)
-    hist = registry.history(inst)
+    hist = common.history(inst)
     sites = [i for i, xi in enumerate(inst.config) if xi >= 0]  # rank -> initial site
     rows = []
     for state, (n, m) in hist:
@@ -916,7 +916,7 @@ def compute_one_change(e: Example) -> Result:
         rows.append(diagram.join(diagram.tokens(state, inst.a, len(state)), True, opening, closing))
     both = []
     for t, ((s0, j0), (s1, j1)) in enumerate(zip(hist, hist[1:], strict=False)):
-        before, after = registry.members(s0, j0), registry.members(s1, j1)
+        before, after = common.members(s0, j0), common.members(s1, j1)
         left, joined = before - after, after - before
         if left and joined:
             both.append(
@@ -955,10 +955,10 @@ def compute_full_ring(e: Example) -> Result:
     result.facts += [
         ("rho(x) > gamma_2 (ineq:vel-low)", "", f"{rho} > {g2}: {yes_no(rho > g2)}"),
         ("jams (e:jam-def1)-(e:jam-def2) on the ring", "", str(list(spec.jams(x, "ring")))),
-        ("ultimately jammed (Lemma 3.6)", "yes", yes_no(registry.ultimately_jammed(inst))),
+        ("ultimately jammed (Lemma 3.6)", "yes", yes_no(common.ultimately_jammed(inst))),
         (
             "V(x) on the lower branch (1/rho - 1)/w (Theorem 3.1 (d))",
-            str(registry.lower_branch(inst)),
+            str(common.lower_branch(inst)),
             str(spec.time_average_velocity(x, e.a, e.v)),
         ),
         (
@@ -982,8 +982,8 @@ def compute_constants(e: Example) -> Result:
     inst = instance(e)
     x, acc = inst.config, inst.a
     rho = spec.density(x)
-    holes, particles, big_a = registry.stability_centres(acc, inst.v, len(x))[0]
-    assert registry.block(holes, particles, 2) == x, "the input is the block of the proof"
+    holes, particles, big_a = section4.stability_centres(acc, inst.v, len(x))[0]
+    assert section4.block(holes, particles, 2) == x, "the input is the block of the proof"
     result = Result()
     result.facts += [
         (
@@ -995,13 +995,13 @@ def compute_constants(e: Example) -> Result:
         (
             "B = 2k(N + M) (k = 1), A = [((w+1) rho - 1)/(w - 1) B]",
             "",
-            f"B = {len(x)}, A = {registry.stability_constants(rho, acc, len(x))} "
+            f"B = {len(x)}, A = {section4.stability_constants(rho, acc, len(x))} "
             f"(w = {spec.w(0, acc)})",
         ),
         (
             "x ultimately jammed, V(x)",
-            f"yes, {registry.lower_branch(inst)}",
-            f"{yes_no(registry.ultimately_jammed(inst))}, "
+            f"yes, {common.lower_branch(inst)}",
+            f"{yes_no(common.ultimately_jammed(inst))}, "
             f"{spec.time_average_velocity(x, acc, inst.v)}",
         ),
     ]
@@ -1028,8 +1028,8 @@ def compute_constants(e: Example) -> Result:
         (
             f"finding 1: the block {text} at a = {a} (N = 3, M = 2) 'evidently' ultimately "
             "jammed, V",
-            f"yes, {registry.lower_branch(small)}",
-            f"{yes_no(registry.ultimately_jammed(small))}, "
+            f"yes, {common.lower_branch(small)}",
+            f"{yes_no(common.ultimately_jammed(small))}, "
             f"{spec.time_average_velocity(small.config, small.a, small.v)}",
         )
     )
@@ -1108,11 +1108,11 @@ def compute_block(e: Example) -> Result:
         (
             "ultimately jammed (Lemma 3.3's condition)",
             "yes",
-            yes_no(registry.ultimately_jammed(inst)),
+            yes_no(common.ultimately_jammed(inst)),
         ),
         (
             "V(x): the lower branch (1/rho - 1)/w (Lemma 3.3)",
-            str(registry.lower_branch(inst)),
+            str(common.lower_branch(inst)),
             str(spec.time_average_velocity(x, acc, inst.v)),
         ),
     ]
@@ -1120,7 +1120,7 @@ def compute_block(e: Example) -> Result:
     for m_ in E31_MS:
         size = ww * m_ - 1 + m_
         block = Instance(jammed(Fraction(m_, size), size), acc, inst.v, "ring")
-        paper.append(f"M = {m_}: {registry.lower_branch(block)}")
+        paper.append(f"M = {m_}: {common.lower_branch(block)}")
         computed.append(f"M = {m_}: {spec.time_average_velocity(block.config, acc, inst.v)}")
     result.facts.append(("V of the block with N = w M - 1", ", ".join(paper), ", ".join(computed)))
     paper, computed = [], []
@@ -1130,7 +1130,7 @@ def compute_block(e: Example) -> Result:
         if not g1 < rho_n < g2:
             continue
         block = Instance(jammed(rho_n, size), acc, inst.v, "ring")
-        paper.append(f"N = {holes}: {registry.lower_branch(block)}")
+        paper.append(f"N = {holes}: {common.lower_branch(block)}")
         computed.append(f"N = {holes}: {spec.time_average_velocity(block.config, acc, inst.v)}")
     result.facts.append(
         (

@@ -157,7 +157,7 @@ def problems(
             "(nonvacuous 0): enlarge its domain"
         )
     if sensitivity is None:
-        out.append(f"{claim_id}: the claim has no sensitivity variant (search/registry.py)")
+        out.append(f"{claim_id}: the claim has no sensitivity variant (paper/registry/)")
     elif sensitivity["verdict"] != KILLED:
         out.append(
             f"{claim_id}: its sensitivity variant {sensitivity['variant']!r} "

@@ -46,7 +46,7 @@ def max_steps_to_nonnegative(
     velocity is >= 0, over every configuration of ``signed_configs``, with a configuration
     that needs them (Section 1: "after a finite time (of order v/a)")."""
     from blank_traffic.paper.claims import Instance
-    from blank_traffic.paper.registry import signed_nonnegative_after
+    from blank_traffic.paper.registry.section1 import signed_nonnegative_after
 
     best, witness = 0, None
     for particles in signed_configs(a, v, max_particles):

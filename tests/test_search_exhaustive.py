@@ -11,8 +11,9 @@ from fractions import Fraction as F
 
 import numpy as np
 import pytest
-from blank_traffic.paper import claims, registry
+from blank_traffic.paper import claims
 from blank_traffic.paper.claims import Claim, Domain, Instance
+from blank_traffic.paper.registry import section2
 from blank_traffic.search import enumerate as en
 from blank_traffic.search import exhaustive as ex
 from blank_traffic.search import kernels
@@ -120,8 +121,8 @@ def test_jams_kernel_is_spec_jams(boundary):
 
 
 #: Theorem 2.1 printed and corrected, by the spec (the registry's predicates)
-printed = registry.theorem_2_1("printed")
-corrected = registry.theorem_2_1("corrected")
+printed = section2.theorem_2_1("printed")
+corrected = section2.theorem_2_1("corrected")
 
 THEOREM = Domain(
     ("line",),

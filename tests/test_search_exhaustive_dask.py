@@ -7,16 +7,17 @@ from __future__ import annotations
 from fractions import Fraction as F
 
 import pytest
-from blank_traffic.paper import claims, registry
+from blank_traffic.paper import claims
 from blank_traffic.paper.claims import Claim, Domain, Instance
+from blank_traffic.paper.registry import section2
 from blank_traffic.search import exhaustive as ex
 
 distributed = pytest.importorskip("distributed")
 
 
 #: Theorem 2.1 printed and corrected, by the spec (the registry's predicates)
-printed = registry.theorem_2_1("printed")
-corrected = registry.theorem_2_1("corrected")
+printed = section2.theorem_2_1("printed")
+corrected = section2.theorem_2_1("corrected")
 
 THEOREM = Domain(("line",), (F(1, 2),), (F(1),), 6, jam_claim=True)
 PRINTED = Claim(

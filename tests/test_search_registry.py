@@ -9,8 +9,8 @@ from dataclasses import replace
 from fractions import Fraction as F
 
 import pytest
-from blank_traffic.paper import registry
 from blank_traffic.paper.claims import ENGINES, Claim, Domain, FastPath, Instance
+from blank_traffic.paper.registry import common, section4
 from blank_traffic.proofs.checks import CHECKS
 from blank_traffic.search import engines
 from blank_traffic.search.registry import BY_ID, CLAIMS
@@ -54,7 +54,7 @@ def test_every_proofs_check_is_the_symbolic_engine_of_one_claim() -> None:
         ("thm-4.1-count", inst(". 0", "1/2", jam=(1, 1)), False),  # E11
         ("num-part", inst("1 0", "1/2", jam=(1, 1)), True),
         ("fd", inst("0 1 . . 1 .", "1/2", "ring"), True),
-        ("jam-growth", registry.growth_construction(F(1, 2), F(1), 9)[-1], True),
+        ("jam-growth", section4.growth_construction(F(1, 2), F(1), 9)[-1], True),
     ],
 )
 def test_predicates(claim: str, instance: Instance, holds: bool) -> None:
@@ -78,8 +78,8 @@ def test_e14_basin_does_not_move_by_one() -> None:
     witness = inst("0 . 0", "1/2", jam=(2, 2))
     x1 = spec.step(witness.config, "1/2", 1, "line")
     assert spec.basin_by_theorem(x1, 2, 2, "1/2") is None or True
-    assert registry.basin_weight(witness.config, 2, 2, F(1, 2), "printed") == 2
-    assert registry.basin_weight(x1, 2, 2, F(1, 2), "printed") == 3
+    assert common.basin_weight(witness.config, 2, 2, F(1, 2), "printed") == 2
+    assert common.basin_weight(x1, 2, 2, F(1, 2), "printed") == 3
     assert not BY_ID["ba-shift:printed"].holds(witness)
     assert not BY_ID["ba-weight:printed"].holds(witness)
     assert BY_ID["ba-weight:corrected"].holds(witness)
@@ -100,7 +100,7 @@ def test_e16_full_ring_has_no_jam() -> None:
     """Lemma 3.6 (l:nec-in-many-jams) at rho = 1: the ring '0' (density 1 > gamma_2) has no jam."""
     ring = inst("0", "1/2", "ring")
     assert spec.density(ring.config) > spec.gamma2(1)
-    assert not registry.ultimately_jammed(ring)
+    assert not common.ultimately_jammed(ring)
     assert spec.time_average_velocity(ring.config, "1/2") == 0
 
 
@@ -108,9 +108,9 @@ def test_e17_theorem_4_2_constants() -> None:
     """a = 1/3, N = 3, M = 2: B = 10, A = 3; removing two particles leaves density 1/5 <
     gamma_1 = 1/4, and the ring flows freely."""
     a = F(1, 3)
-    assert registry.stability_centres(a, F(1), 10) == [(3, 2, 3)]
-    centre = registry.block(3, 2, 2)
-    assert registry.ultimately_jammed(Instance(centre, a, F(1), "ring"))
+    assert section4.stability_centres(a, F(1), 10) == [(3, 2, 3)]
+    centre = section4.block(3, 2, 2)
+    assert common.ultimately_jammed(Instance(centre, a, F(1), "ring"))
     y = spec.parse("...00.....", a)
     assert sum(p != q for p, q in zip(centre, y, strict=True)) == 2
     assert spec.time_average_velocity(y, a) == 1

@@ -13,6 +13,7 @@ from pathlib import Path
 import pytest
 from blank_traffic.paper import registry
 from blank_traffic.paper.claims import Claim, Domain, Instance, Variant
+from blank_traffic.paper.registry import common, section4
 from blank_traffic.search import enumerate as en
 from blank_traffic.search import sensitivity
 from blank_traffic.search.engines import run
@@ -49,7 +50,7 @@ SMALL = [(a, inst) for a in (HALF, THIRD, F(1)) for inst in rings(a, 5 if a == T
 
 def test_ring_velocity_is_the_specs_time_average_velocity() -> None:
     for a, inst in SMALL:
-        assert registry.ring_velocity(inst) == spec.time_average_velocity(inst.config, a)
+        assert common.ring_velocity(inst) == spec.time_average_velocity(inst.config, a)
 
 
 def test_ring_lifetime_is_the_line_lifetime_of_the_unrolled_ring() -> None:
@@ -64,7 +65,7 @@ def test_ring_lifetime_is_the_line_lifetime_of_the_unrolled_ring() -> None:
         count = spec.n_particles(x, 0, len(x) - 1)
         if count == len(x):
             continue
-        for (n, m), life in registry.facts(inst).lifetimes:
+        for (n, m), life in common.facts(inst).lifetimes:
             horizon = 30 if life is None else life
             half = horizon // count + 2
             line = x * (2 * half + 1)
@@ -81,17 +82,17 @@ def test_ring_lifetime_is_the_line_lifetime_of_the_unrolled_ring() -> None:
 
 def test_ultimately_jammed_agrees_with_a_jam_in_the_cycle_and_with_v_below_1() -> None:
     """On v = 1 rings the paper's definition (a jam of x with an infinite life-time) agrees
-    with "some state of the eventual cycle has a jam" and with V < 1 (the module docstring of
-    search/registry.py); decided separately, so Theorem 3.1 (b) compares two things."""
+    with "some state of the eventual cycle has a jam" and with V < 1 (the package docstring of
+    paper/registry/__init__.py); decided separately, so Theorem 3.1 (b) compares two things."""
     full = 0
     for _, inst in SMALL:
-        facts = registry.facts(inst)
-        jammed = registry.ultimately_jammed(inst)
-        if not registry.has_holes_and_particles(inst):  # the full ring: no jam, V = 0 (E16)
+        facts = common.facts(inst)
+        jammed = common.ultimately_jammed(inst)
+        if not common.has_holes_and_particles(inst):  # the full ring: no jam, V = 0 (E16)
             full += 1
-            assert not jammed and not facts.jam_in_cycle and registry.ring_velocity(inst) == 0
+            assert not jammed and not facts.jam_in_cycle and common.ring_velocity(inst) == 0
             continue
-        assert jammed == facts.jam_in_cycle == (registry.ring_velocity(inst) < 1)
+        assert jammed == facts.jam_in_cycle == (common.ring_velocity(inst) < 1)
     assert full > 0
 
 
@@ -105,8 +106,8 @@ def test_a_ring_whose_jams_all_dissolve_is_a_real_test_of_theorem_3_1_b() -> Non
             found = inst
             break
     assert found is not None
-    assert all(life is not None for _, life in registry.facts(found).lifetimes)
-    assert registry.facts(found).lifetimes  # it has jams at t = 0
+    assert all(life is not None for _, life in common.facts(found).lifetimes)
+    assert common.facts(found).lifetimes  # it has jams at t = 0
     assert spec.time_average_velocity(found.config, HALF) == 1
     assert spec.density(found.config) > spec.gamma1(HALF)
     assert claim.holds(found)
@@ -116,7 +117,7 @@ def test_a_ring_whose_jams_all_dissolve_is_a_real_test_of_theorem_3_1_b() -> Non
 def test_theorem_3_1_b_as_printed_is_refuted_by_the_full_ring() -> None:
     """E16: the full ring '0' has rho = 1 > gamma_1, no jam at all, and V = 0 != v."""
     full = ring("0", HALF)
-    assert not registry.ultimately_jammed(full) and registry.ring_velocity(full) == 0
+    assert not common.ultimately_jammed(full) and common.ring_velocity(full) == 0
     assert not BY_ID["thm-3.1b"].holds(full)
     result = run(BY_ID["thm-3.1b"], "exhaustive")
     assert result.verdict == "counterexample"
@@ -167,7 +168,7 @@ def test_quick_ring_domains_meet_three_densities_in_the_coexistence_interval(
 
 
 def test_theorem_4_1_windows_start_anywhere_and_are_free() -> None:
-    listed = registry.free_windows(HALF, F(1), 16)
+    listed = section4.free_windows(HALF, F(1), 16)
     fib = [0, 1, 1]  # free strings of n sites ending with a particle: Fibonacci F(n)
     while len(fib) <= 16:
         fib.append(fib[-1] + fib[-2])
@@ -175,7 +176,7 @@ def test_theorem_4_1_windows_start_anywhere_and_are_free() -> None:
     assert all(all(z in (spec.HOLE, 1) for z in i.config) for i in listed)
     assert any(i.config[0] < 0 for i in listed)
     assert max(len(i.config) for i in listed) == 16
-    assert max(len(i.config) for i in registry.free_windows(THIRD, F(1), 16)) == 14
+    assert max(len(i.config) for i in section4.free_windows(THIRD, F(1), 16)) == 14
 
 
 def test_theorem_4_1_construction_on_a_window() -> None:
@@ -183,7 +184,7 @@ def test_theorem_4_1_construction_on_a_window() -> None:
     peaking at the last one, so n~_1 = paper site 7 (window index 6), and its jam's basin
     holds the three particles."""
     inst = Instance(spec.parse(". . 1 . 1 . 1", HALF), HALF, F(1), "line")
-    built = registry.instability_construction(inst.config, HALF, F(1))
+    built = section4.instability_construction(inst.config, HALF, F(1))
     assert built.picks == (6,)
     assert built.segments == (frozenset({2, 4, 6}),)
     assert built.basins == (frozenset({2, 4, 6}),)
@@ -194,10 +195,10 @@ def test_theorem_4_1_check_can_fail(monkeypatch: pytest.MonkeyPatch) -> None:
     """A basin that misses a particle of its segment, or a n~_i that leads no jam, is a
     failure; the variant (segment one site wider) fails on '1 . 1'."""
     inst = Instance(spec.parse(". . 1 . 1 . 1", HALF), HALF, F(1), "line")
-    built = registry.instability_construction(inst.config, HALF, F(1))
+    built = section4.instability_construction(inst.config, HALF, F(1))
     for basins in ((frozenset({4, 6}),), (None,)):
-        broken = registry.Instability(built.picks, built.y, built.segments, basins)
-        monkeypatch.setattr(registry, "instability_construction", lambda *_, b=broken: b)
+        broken = section4.Instability(built.picks, built.y, built.segments, basins)
+        monkeypatch.setattr(section4, "instability_construction", lambda *_, b=broken: b)
         assert not BY_ID["thm-4.1"].holds(inst)
     monkeypatch.undo()
     assert not BY_ID["thm-4.1"].variant.holds(  # type: ignore[union-attr]
@@ -234,7 +235,7 @@ def test_annotate_reports_both_and_user_claims_have_no_variant() -> None:
     mine = sensitivity.annotate(user, run(user, "exhaustive"), None)
     assert mine.nonvacuous == mine.instances and mine.sensitivity is None
     assert sensitivity.problems("me", mine.nonvacuous, None) == [
-        "me: the claim has no sensitivity variant (search/registry.py)"
+        "me: the claim has no sensitivity variant (paper/registry/)"
     ]
     # ... but the quick tier's check looks only at registry claims
     assert sensitivity.entry_problems([{"claim": "me", "engine": "exhaustive"}]) == []
@@ -286,7 +287,7 @@ def test_a_vacuous_claim_or_a_surviving_variant_fails_the_check() -> None:
 def test_every_manifest_entry_is_nonvacuous_with_its_variant_refuted() -> None:
     from blank_traffic.search.manifest import load
 
-    mine = registry.SENSITIVITY  # the claims of search/registry.py itself
+    mine = registry.SENSITIVITY  # the paper's claims (paper/registry/), not the ring laws
     entries = [e for e in load()["entries"] if e["engine"] == "exhaustive" and e["claim"] in mine]
     assert {e["claim"] for e in entries} == {c.id for c in CLAIMS if c.id in mine}
     assert sensitivity.entry_problems(entries) == []
