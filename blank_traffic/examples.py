@@ -19,6 +19,17 @@ from math import ceil
 
 from blank_traffic import diagram, spec
 from blank_traffic.paper.claims import Instance
+from blank_traffic.paper.figures import (
+    FIG2,
+    FIG4_LEFT,
+    FIG4_RIGHT,
+    FIG4_RIGHT_FASTER,
+    JAM_EXAMPLE,
+    JAM_EXAMPLE_MARKED,
+    LINEAR_GROWTH,
+    PERIOD6,
+    cells,
+)
 from blank_traffic.paper.registry import common, section4
 from blank_traffic.search.registry import BY_ID
 from blank_traffic.spec import HOLE, Config, ModelError
@@ -62,16 +73,6 @@ class Result:
         return self.paper_rows == self.spec_rows and all(p == s for _, p, s in self.facts if p)
 
 
-FIG2 = (
-    "1 . . . . . -1 . 1 . 0 0 0 . 0 0 . . . . .",
-    ". 1 . . . -a . . . 0 0 0 a . 0 a . . . . .",
-    ". . 1 . . 0 . . . 0 0 0 1 . 0 1 . . . . .",
-    ". . . 1 . a . . . 0 0 a . 0 a . 1 . . . .",
-    ". . . . 0 1 . . . 0 0 1 . 0 1 . . 1 . . .",
-    ". . . . a . 1 . . 0 a . 0 a . 1 . . 1 . .",
-    ". . . . 1 . . 1 . 0 1 . 0 1 . . 1 . . 1 .",
-)
-
 EXAMPLES: tuple[Example, ...] = (
     Example(
         "intro-period6",
@@ -81,12 +82,12 @@ EXAMPLES: tuple[Example, ...] = (
         "of the periodically repeating pattern [01..1.]. Considering the dynamics with a=1/2, "
         "v=1 of only the main period of the configuration we get: 01..1. -> a.1..0 -> 1..1.0 "
         "-> .1..0a -> ...",
-        "01..1.",
+        PERIOD6[0],
         HALF,
         "orbit",
         steps=3,
         boundary="ring",
-        paper_rows=("01..1.", "a.1..0", "1..1.0", ".1..0a"),
+        paper_rows=PERIOD6,
     ),
     Example(
         "fig2",
@@ -109,10 +110,10 @@ EXAMPLES: tuple[Example, ...] = (
         "the jams of a configuration, marked by parentheses (Section 2)",
         "For example, in the configuration ...(a)...(0)...1...(00)1...(000a).1... the jams "
         "are marked by parentheses.",
-        ".a...0...1...001...000a.1",
+        JAM_EXAMPLE,
         HALF,
         "jams",
-        paper_rows=(".(a)...(0)...1...(00)1...(000a).1",),
+        paper_rows=(JAM_EXAMPLE_MARKED,),
         note="the paper's dots '...' read as three holes, the first one as one",
     ),
     Example(
@@ -121,13 +122,13 @@ EXAMPLES: tuple[Example, ...] = (
         "Fig. 4 (left): a basin in brackets, moving right as the jam goes",
         "Dynamics of basins of attraction whose boundaries are marked by square brackets. "
         "(a = 1/2, v = 1)",
-        "...1..0",
+        cells(FIG4_LEFT[0][1]),
         HALF,
         "fig4",
         steps=4,
         jam=(6, 6),
-        paper_rows=("..[.1..0]", "..[.1.a]", "..[.0]", "..[a]", ".1"),
-        offsets=(0, 1, 2, 3, 4),
+        paper_rows=tuple(row for _, row in FIG4_LEFT),
+        offsets=tuple(first for first, _ in FIG4_LEFT),
     ),
     Example(
         "fig4-right",
@@ -135,13 +136,13 @@ EXAMPLES: tuple[Example, ...] = (
         "Fig. 4 (right): (eq:life-cond) excludes a particle too slow to join",
         "the right panel demonstrates the reason of the inequalities (eq:life-cond), which "
         "exclude too slow particles that cannot join the jam.",
-        ".0...00",
+        cells(FIG4_RIGHT[0][1]),
         HALF,
         "fig4",
         steps=4,
         jam=(5, 6),
-        paper_rows=(".0[...00]", "a.[..0a]", "1..[.0]", "1..[a]", "1.1"),
-        offsets=(0, 1, 1, 2, 3),
+        paper_rows=tuple(row for _, row in FIG4_RIGHT),
+        offsets=tuple(first for first, _ in FIG4_RIGHT),
         erratum="E7",
         note="at t = 1 the algorithm of Theorem 2.1 as printed rejects the figure's bracket "
         "by (eq:life-cond) (E7.3); the bracket is right: its weight is the remaining life-time",
@@ -154,7 +155,7 @@ EXAMPLES: tuple[Example, ...] = (
         "from 0 to, say a, then the left boundary of the BA goes to the left since the "
         "particle immediately preceding the left bracket will be stopped by the last particle "
         "in the former jam at the moment of time when it gets velocity 1.",
-        ".a...00",
+        FIG4_RIGHT_FASTER,
         HALF,
         "theorem",
         jam=(5, 6),
@@ -169,7 +170,7 @@ EXAMPLES: tuple[Example, ...] = (
         "this jam is infinite. On the other hand, after each iteration a new particle joins "
         "this jam from the left while only once per two iterations the leading particle "
         "leaves the jam, which proves its linear growth.",
-        "1." * 12 + "0." + "1." * 4,
+        LINEAR_GROWTH,
         HALF,
         "growth",
         steps=12,

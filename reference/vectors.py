@@ -23,6 +23,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+from blank_traffic.paper import figures
 from blank_traffic.spec import HOLE, Config, ModelError, NotAdmissible, Particles
 
 from blank_traffic import spec
@@ -224,17 +225,13 @@ class Example:
     flags: tuple[str, ...] = field(default=())  # provenance flags (not computable)
 
 
-FIG2 = [
-    "1 . . . . . -1 . 1 . 0 0 0 . 0 0 . . . . .",
-    ". 1 . . . -a . . . 0 0 0 a . 0 a . . . . .",
-    ". . 1 . . 0 . . . 0 0 0 1 . 0 1 . . . . .",
-    ". . . 1 . a . . . 0 0 a . 0 a . 1 . . . .",
-    ". . . . 0 1 . . . 0 0 1 . 0 1 . . 1 . . .",
-    ". . . . a . 1 . . 0 a . 0 a . 1 . . 1 . .",
-]
+#: Fig. 2's rows t = 0..5 as inputs (paper.figures.FIG2): row 6 is the expected T of row 5
+#: in both files, and an input of its own would add tests to the published vectors.
+FIG2 = figures.FIG2[:6]
+#: Fig. 4's rows while the jam lives (those with a bracket), the first cell at site 0.
 FIG4 = {
-    "left": ["..[.1..0]", "...[.1.a]", "....[.0]", ".....[a]"],
-    "right": [".0[...00]", ".a.[..0a]", ".1..[.0]", "..1..[a]"],
+    panel: ["." * first + row for first, row in rows if "[" in row]
+    for panel, rows in (("left", figures.FIG4_LEFT), ("right", figures.FIG4_RIGHT))
 }
 
 
@@ -246,11 +243,11 @@ def paper_examples() -> list[Example]:
         Example(
             row, half, "1", "ring", f"Section 1, the period-6 example, t = {t}", ("PaperExample",)
         )
-        for t, row in enumerate(["01..1.", "a.1..0", "1..1.0", ".1..0a"])
+        for t, row in enumerate(figures.PERIOD6)
     ]
     out.append(
         Example(
-            ".a...0...1...001...000a.1",
+            figures.JAM_EXAMPLE,
             half,
             "1",
             "line",
@@ -282,7 +279,7 @@ def paper_examples() -> list[Example]:
         )
     for panel, rows in FIG4.items():
         for t, row in enumerate(rows):
-            cells = row.replace("[", "").replace("]", "")
+            cells = figures.cells(row)
             out.append(
                 Example(
                     cells,
@@ -295,7 +292,7 @@ def paper_examples() -> list[Example]:
             )
     out.append(
         Example(
-            ".a...00",
+            figures.FIG4_RIGHT_FASTER,
             half,
             "1",
             "line",
@@ -305,7 +302,7 @@ def paper_examples() -> list[Example]:
     )
     out.append(
         Example(
-            "1." * 12 + "0." + "1." * 4,
+            figures.LINEAR_GROWTH,
             half,
             "1",
             "line",

@@ -9,7 +9,7 @@ from fractions import Fraction
 from pathlib import Path
 
 import pytest
-from test_paper_examples import FIG2, FIG4_LEFT, FIG4_RIGHT
+from blank_traffic.paper.figures import FIG2, FIG4_LEFT, FIG4_RIGHT, PERIOD6
 
 from blank_traffic import spec
 from blank_traffic.cli import main
@@ -67,7 +67,7 @@ def test_printed_rows_are_the_figures() -> None:
         e = BY_NAME[name]
         assert tuple(zip(e.offsets, e.paper_rows, strict=True)) == tuple(panel)
     intro = compute(BY_NAME["intro-period6"])
-    assert intro.spec_rows == intro.paper_rows == ("01..1.", "a.1..0", "1..1.0", ".1..0a")
+    assert intro.spec_rows == intro.paper_rows == PERIOD6
 
 
 def test_fig4_right_differs_only_in_the_row_of_e7_3() -> None:

@@ -11,7 +11,7 @@ from fractions import Fraction
 from pathlib import Path
 
 import pytest
-from test_paper_examples import FIG2
+from blank_traffic.paper.figures import FIG2
 
 from blank_traffic import __version__, diagram, spec
 from blank_traffic.cli import main

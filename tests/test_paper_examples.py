@@ -6,6 +6,14 @@ from dataclasses import replace
 from fractions import Fraction
 
 import pytest
+from blank_traffic.paper.figures import (
+    FIG2,
+    FIG4_LEFT,
+    FIG4_RIGHT,
+    FIG4_RIGHT_FASTER,
+    JAM_EXAMPLE,
+    PERIOD6,
+)
 from blank_traffic.spec import (
     HOLE,
     RULES,
@@ -29,19 +37,8 @@ HALF = Fraction(1, 2)
 
 def test_period_six_example_of_the_introduction() -> None:
     """Section 1: 01..1. -> a.1..0 -> 1..1.0 -> .1..0a with a = 1/2, v = 1."""
-    rows = [render(s, HALF) for s in orbit(parse("01..1.", HALF), HALF, 1, 3)]
-    assert rows == ["01..1.", "a.1..0", "1..1.0", ".1..0a"]
-
-
-FIG2 = [
-    "1 . . . . . -1 . 1 . 0 0 0 . 0 0 . . . . .",
-    ". 1 . . . -a . . . 0 0 0 a . 0 a . . . . .",
-    ". . 1 . . 0 . . . 0 0 0 1 . 0 1 . . . . .",
-    ". . . 1 . a . . . 0 0 a . 0 a . 1 . . . .",
-    ". . . . 0 1 . . . 0 0 1 . 0 1 . . 1 . . .",
-    ". . . . a . 1 . . 0 a . 0 a . 1 . . 1 . .",
-    ". . . . 1 . . 1 . 0 1 . 0 1 . . 1 . . 1 .",
-]
+    rows = [render(s, HALF) for s in orbit(parse(PERIOD6[0], HALF), HALF, 1, 3)]
+    assert tuple(rows) == PERIOD6
 
 
 def fig2_rows(reading: object) -> list[str]:
@@ -57,7 +54,7 @@ def fig2_rows(reading: object) -> list[str]:
 
 
 def test_fig2_is_reproduced_by_the_figure_reading() -> None:
-    assert fig2_rows("figure") == FIG2
+    assert tuple(fig2_rows("figure")) == FIG2
 
 
 def test_fig2_is_not_reproduced_by_the_literal_reading() -> None:
@@ -71,31 +68,13 @@ def test_fig2_is_not_reproduced_by_the_literal_reading() -> None:
 def test_fig2_needs_each_choice_of_the_figure_reading(switch: str) -> None:
     """Undo any one of the three choices of "figure" and Fig. 2 is no longer reproduced."""
     variant = replace(RULES["figure"], **{switch: not getattr(RULES["figure"], switch)})
-    assert fig2_rows(variant) != FIG2
+    assert tuple(fig2_rows(variant)) != FIG2
 
 
 def test_jam_example_after_the_definition() -> None:
     """After (e:jam-def2): ...(a)...(0)...1...(00)1...(000a).1... marks the jams."""
-    x = parse(".a...0...1...001...000a.1", HALF)
+    x = parse(JAM_EXAMPLE, HALF)
     assert jams(x) == ((1, 1), (5, 5), (13, 14), (19, 22))
-
-
-# Fig. 4: each row shows the basin of attraction in brackets, the two sites to its left,
-# and the jam; blank cells are not shown.  Rows as (first site shown, cells, BA).
-FIG4_LEFT = [
-    (0, "..[.1..0]"),
-    (1, "..[.1.a]"),
-    (2, "..[.0]"),
-    (3, "..[a]"),
-    (4, ".1"),
-]
-FIG4_RIGHT = [
-    (0, ".0[...00]"),
-    (1, "a.[..0a]"),
-    (1, "1..[.0]"),
-    (2, "1..[a]"),
-    (3, "1.1"),
-]
 
 
 def visible_cells(cells: str) -> tuple[str, tuple[int, int] | None]:
@@ -144,7 +123,7 @@ def test_fig4_basins_their_dynamics_and_lifetimes(name: str) -> None:
 def test_fig4_right_panel_with_a_faster_first_particle() -> None:
     """After Fig. 4: with velocity a instead of 0 at the first particle the left boundary of
     the BA moves left, since that particle is stopped by the last particle of the jam."""
-    x = parse(".a...00", HALF)
+    x = parse(FIG4_RIGHT_FASTER, HALF)
     assert basin_by_theorem(x, 5, 6, HALF) == -1
     assert basin_by_dynamics(x, 5, 6, HALF) == (1, 5, 6)
     assert lifetime(x, 5, 6, HALF) == weight(x, -1, 6, HALF) == 6
