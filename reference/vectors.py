@@ -23,7 +23,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from blank_traffic.paper import figures
+from blank_traffic.paper import errata, figures
 from blank_traffic.spec import HOLE, Config, ModelError, NotAdmissible, Particles
 
 from blank_traffic import spec
@@ -314,47 +314,13 @@ def paper_examples() -> list[Example]:
 
 
 def errata_witnesses() -> list[Example]:
-    """Every witness of docs/ERRATA.md and every counterexample of proofs/manifest.json."""
+    """Every witness of docs/ERRATA.md and every counterexample of proofs/manifest.json
+    (``paper.errata.WITNESSES``); those from Fig. 2 carry its provenance flag."""
     return [
-        Example(FIG2[1], "1/2", "1", "signed", "E1: Fig. 2, row 1 (-a at site 5)", ("Fig2",)),
-        Example(FIG2[0], "1/2", "1", "signed", "E2, E3: Fig. 2, row 0", ("Fig2",)),
         Example(
-            "0:0 1:-1/2",
-            "1/2",
-            "1",
-            "signed",
-            "E4: the literal floor puts two particles on one site",
-        ),
-        Example("0:1 2:-1/2", "1/2", "1", "signed", "E4: signed-collision:literal counterexample"),
-        Example(
-            "0:0 4:-1", "1/2", "1", "signed", "E4: signed-adm-preservation:literal counterexample"
-        ),
-        Example(
-            "0:1 6:-1",
-            "1/2",
-            "1",
-            "signed",
-            "E4: without the minus sign of (e:adm-cor2), velocity 2 > v",
-        ),
-        Example(
-            "-1:-1 0:1", "1", "1", "signed", "mass-conservation:signed: the constant 2 is attained"
-        ),
-        Example(".1.a", "1/2", "1", "line", "E5: the footnote's .1.a -> ..01"),
-        Example("0.0", "1", "1", "line", "E6: Theorem 2.1 at a = 1"),
-        Example("0 . 0", "1", "1", "line", "E6: thm-2.1 counterexample"),
-        Example("0..0", "1/2", "1", "line", "E7.1: x_0 = 0 = 1 - 2a fails the strict <"),
-        Example("0.0", "1/3", "1", "line", "E7.2: (eq:life-time-h) skips its zero at a jump"),
-        Example(".a...0a", "1/2", "1", "line", "E7.3: Fig. 4, right panel, t = 1, unbracketed"),
-        Example("2/3 . 2/3", "1/3", "1", "line", "E7.4: thm-2.1:a<1/2 counterexample"),
-        Example("a.0", "1/2", "1", "line", "E7.1: with <= in (eq:life-cond) this one fails"),
-        Example("0 . a", "1/2", "1", "line", "E7: thm-2.1:a<1 counterexample"),
-        Example("0 0 2/3", "1/3", "1", "line", "E8: a single-site basin needs k <= n"),
-        Example(". . . . . . . . . 0", "1/2", "1", "ring", "E9: rho = 1/10, FD = {1}, not {0, 1}"),
-        Example("0 . . . . 2", "1", "2", "line", "E10: the gap grows to 8 > 5 + w v after 3 steps"),
-        Example("3/4 2", "1", "2", "line", "E10: vel-lim counterexample"),
-        Example(". 0", "1/2", "1", "line", "E11: the basin has N = 2 sites, M = 1, w M + M = 3"),
-        Example("1", "1/2", "1", "line", "E12: N_p(x[0, 0]) = 1 but W = w(1) = 0"),
-        Example("1", "1", "1", "line", "mass-conservation:sharp: the footnote's constant 1"),
+            w.text, w.a, w.v, w.boundary, w.comment, ("Fig2",) if w.text in figures.FIG2 else ()
+        )
+        for w in errata.WITNESSES
     ]
 
 
