@@ -5,7 +5,8 @@ jams in parentheses as in the text of Section 2 (after (e:jam-def2)) and basins 
 in square brackets as in Fig. 4.  Every state comes from the spec (or from the engine, which
 is tested equal to it); nothing here computes the dynamics, jams or basins itself.
 
-Only the standard library and ``blank_traffic.spec`` are imported at module level.
+Only the standard library, ``blank_traffic.spec`` and ``blank_traffic.support.rows`` (the
+rows' tokens and marks) are imported at module level.
 """
 
 from __future__ import annotations
@@ -13,12 +14,13 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from functools import lru_cache
-from typing import Any
 
 from blank_traffic import spec
-from blank_traffic.spec import HOLE, Config, ModelError, Particles
+from blank_traffic.spec import Config, ModelError, Particles
 from blank_traffic.spec.model import accelerate_unchecked, check_admissible, shift
+
+# the rows (re-exported: the command line draws with them)
+from blank_traffic.support.rows import join, marks, tokens  # noqa: F401
 
 #: From this many sites on, ``states`` steps on the engine when numpy is installed.
 ENGINE_FROM = 20_000
@@ -175,31 +177,18 @@ def footer(reports: Sequence[JamReport], a: Fraction, v: Fraction, boundary: str
 # --- rows ------------------------------------------------------------------------------------
 
 
-def tokens(x: Sequence[Fraction], a: Fraction, width: int) -> list[str]:
-    """The paper's notation (``spec.render``), one token a site, padded with holes to
-    ``width`` sites."""
-    padded = tuple(x) + (HOLE,) * (width - len(x))
-    return [token(value, a) for value in padded]
-
-
-@lru_cache(maxsize=4096)
-def token(value: Fraction, a: Fraction) -> str:
-    """One site in the paper's notation (``spec.render``), each value rendered once."""
-    return spec.render((value,), a)
-
-
 def parse(text: str, a: Fraction) -> Config:
     """``spec.parse(text, a)``, reading each distinct token once (the spec reads a site by
     its token alone); on any error the spec's own message, which names the site."""
-    from blank_traffic.spec.notation import tokens
+    from blank_traffic.spec.notation import tokens as cells
 
     values: dict[str, Fraction] = {}
     out = []
     try:
-        for token in tokens(text):
-            value = values.get(token)
+        for cell in cells(text):
+            value = values.get(cell)
             if value is None:
-                value = values[token] = spec.parse(token + " .", a)[0]  # spaced: one token
+                value = values[cell] = spec.parse(cell + " .", a)[0]  # spaced: one token
             out.append(value)
     except ModelError:
         return spec.parse(text, a)
@@ -211,34 +200,6 @@ def signed_tokens(particles: Particles, a: Fraction, start: int, stop: int) -> l
     if stop <= start:
         return []
     return spec.render_signed(particles, a, start, stop, " ").split(" ")
-
-
-def marks(
-    x: Config, jams: Sequence[dict[str, Any]], bracket: str | None
-) -> tuple[dict[int, str], dict[int, str]]:
-    """Opening and closing marks by site: ``(`` ``)`` around each jam ``{"n": n, "m": m}``
-    (Section 2) and, when ``bracket`` is not None, ``[`` ``]`` around its basin from site
-    ``jam["bracket"]`` (Fig. 4; None is the left tail, from site 0).  On a ring a jam may
-    wrap: its ``)`` comes before its ``(`` in the row."""
-    size = max(1, len(x))
-    opening: dict[int, str] = {}
-    closing: dict[int, str] = {}
-    for jam in jams:
-        n, m = jam["n"], jam["m"]
-        if bracket is not None:
-            first = max(0, jam["bracket"] or 0)
-            opening[first] = opening.get(first, "") + "["
-        opening[n % size] = opening.get(n % size, "") + "("
-        closing[m % size] = ")" + ("]" if bracket is not None else "") + closing.get(m % size, "")
-    return opening, closing
-
-
-def join(
-    row: Sequence[str], compact: bool, opening: dict[int, str], closing: dict[int, str]
-) -> str:
-    """One row: marks attached to their sites, compact (``01..1.``) or space-separated."""
-    cells = [opening.get(i, "") + t + closing.get(i, "") for i, t in enumerate(row)]
-    return ("" if compact and all(len(t) == 1 for t in row) else " ").join(cells)
 
 
 @dataclass
