@@ -2,12 +2,13 @@
 the input, and what the paper reads off it; ``compute`` puts the spec's answer beside it
 and names the erratum (docs/ERRATA.md) where the two differ.
 
-``blank-traffic examples`` lists them; ``blank-traffic examples NAME`` shows one.  Every
-number on the spec's side comes from ``blank_traffic.spec`` (Theorem 2.1's basins through
-``blank_traffic.diagram.basin``, the one call site of the theorem); the witnesses found by the
-search (E13-E17) and the experiments (E30-E31) are also decided by the claims of
-``blank_traffic.search.registry`` and, where the minimal counterexample takes well under a
-second to find, by its exhaustive engine.
+``blank-traffic examples`` lists them; ``blank-traffic examples NAME`` shows one
+(``blank_traffic.examples``, the face).  The rows as printed come from ``paper.figures``.
+Every number on the spec's side comes from ``blank_traffic.spec`` (Theorem 2.1's basins
+through ``paper.registry.common.basin``); the witnesses found by the search (E13-E17) and the
+experiments (E30-E31) are also decided by the claims of ``paper.registry`` and, where the
+minimal counterexample takes well under a second to find, by the exhaustive engine, which
+the caller gives as ``search`` (the paper imports no engine).
 """
 
 from __future__ import annotations
@@ -758,7 +759,7 @@ def compute_num_part(e: Example, search: Search) -> Result:
 
 
 def instance(e: Example, text: str | None = None, a: str | None = None) -> Instance:
-    """The example (or ``text`` at ``a``) as an instance of the search registry's claims."""
+    """The example (or ``text`` at ``a``) as an instance of the registry's claims."""
     acc = Fraction(e.a if a is None else a)
     x = spec.parse(e.text if text is None else text, acc)
     return Instance(x, acc, Fraction(e.v), e.boundary, e.jam)
