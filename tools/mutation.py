@@ -6,7 +6,8 @@ records which tests reach a function by the function's runtime module
 (pyproject package-dir), so the two names differ and every mutant would be "no tests".
 This script therefore stages the package in its installed shape,
 
-    build/mutation/blank_traffic/{*.py, spec/, impl/, proofs/}, tests/, pyproject.toml
+    build/mutation/blank_traffic/{*.py, spec/, support/, paper/, impl/, proofs/}, tests/,
+    pyproject.toml
 
 and runs mutmut there: mutmut copies that tree to build/mutation/mutants/ and puts it first
 on sys.path, ahead of the editable install's finder, so the tests import the mutated copy.
@@ -85,7 +86,7 @@ def stage(target: str, where: Path, tests: list[str]) -> None:
         shutil.rmtree(pkg)
     ignore = shutil.ignore_patterns("__pycache__", "*.pyc")
     shutil.copytree(ROOT / "blank_traffic", pkg, ignore=ignore)
-    for part in ("spec", "support", "impl", "proofs"):
+    for part in ("spec", "support", "paper", "impl", "proofs"):
         shutil.copytree(ROOT / part, pkg / part, ignore=ignore)
     if (where / "tests").exists():
         shutil.rmtree(where / "tests")
