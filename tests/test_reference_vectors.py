@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import copy
 import json
+import re
 from collections import Counter
 from fractions import Fraction
 from importlib import resources
@@ -167,6 +168,22 @@ WITNESS_FLAGS = {
     "E11": {"E11"},
     "E12": {"E12"},
 }
+
+
+def test_the_witnesses_are_those_of_errata_md() -> None:
+    """paper.errata.WITNESSES names every erratum above with a witness, and each erratum it
+    names is an entry of docs/ERRATA.md (the claims it names are in the registry)."""
+    from blank_traffic.paper import errata
+    from blank_traffic.paper.registry import BY_ID
+
+    text = (ROOT / "docs" / "ERRATA.md").read_text()
+    prefixes = {w.comment.split(":")[0] for w in errata.WITNESSES}
+    assert set(WITNESS_FLAGS) <= prefixes
+    for prefix in prefixes:
+        idents = re.findall(r"E\d+", prefix)
+        assert idents or prefix in BY_ID, prefix
+        for ident in idents:
+            assert re.search(rf"^### {ident}\.", text, re.M), f"{ident} is not in docs/ERRATA.md"
 
 
 @pytest.mark.parametrize("example", V.paper_examples() + V.errata_witnesses(), ids=str)

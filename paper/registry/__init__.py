@@ -81,7 +81,6 @@ ORDER: tuple[str, ...] = (
     "signed-adm-preservation:literal",
     "mass-conservation:signed",
 )
-
 _SECTIONS = (section1, section2, section3, section4)
 _ALL: dict[str, Claim] = {c.id: c for s in _SECTIONS for c in s.CLAIMS}
 if sorted(_ALL) != sorted(ORDER) or len(_ALL) != sum(len(s.CLAIMS) for s in _SECTIONS):
@@ -89,7 +88,6 @@ if sorted(_ALL) != sorted(ORDER) or len(_ALL) != sum(len(s.CLAIMS) for s in _SEC
     raise AssertionError(f"ORDER and the sections' claims differ: {set(_ALL) ^ set(ORDER)}")
 
 CLAIMS: tuple[Claim, ...] = tuple(_ALL[i] for i in ORDER)
-
 BY_ID: dict[str, Claim] = {c.id: c for c in CLAIMS}
 
 #: claim id -> (nonvacuous, variant), every section's.

@@ -37,27 +37,14 @@ from blank_traffic.spec import (
 )
 
 F = Fraction
-
-
 HALF, THIRD, ONE = F(1, 2), F(1, 3), F(1)
-
-
 RING_AND_LINE = ("ring", "line")
-
-
 LINE = ("line",)
-
-
 RING = ("ring",)
-
 
 #: The finite forms, as quoted in every claim's ``finite_form``.
 RING_FORM = "ring: one period of a space-periodic configuration"
-
-
 LINE_FORM = "line: the window of Z from site 0, holes elsewhere"
-
-
 CYCLE_FORM = (
     "ring: one period of a space-periodic configuration; V(x) is the exact time average "
     "velocity over the eventual cycle (tested against spec.time_average_velocity); "
@@ -252,22 +239,11 @@ def signed_ok(inst: Instance) -> bool:
 
 
 A_STANDARD = (HALF, THIRD, ONE)
-
-
 A_WIDE = (HALF, THIRD, ONE, F(3, 2), F(2))
-
-
 A_SMALL_V2 = (HALF, ONE, F(2))
-
-
 A_BELOW_1 = (HALF, THIRD, F(1, 4))
-
-
 V1 = (ONE,)
-
-
 V12 = (ONE, F(2))
-
 
 #: No further hypothesis on the instance: the Domain's own default, so that the exhaustive
 #: engine recognises it and may use a claim's fast path (search.exhaustive.fast_path).
@@ -302,10 +278,7 @@ def line_domain(
 #: inside (gamma_1, gamma_2): 3/8, 2/5, 3/7 at a = 1/2; 2/7, 1/3, 2/5, 3/7 at a = 1/3
 #: (issue 18; at a = 1 the interval is empty).  They were 5 sites (1 and 2 densities).
 RING_SITES = 8
-
-
 RING_FEWER = ((THIRD, 1),)
-
 
 #: ``Domain.excluded`` of the ring claims that need a particle.
 NO_EMPTY_RING = "the ring of holes (no particle: V(x) is undefined); the full ring is kept"
@@ -337,8 +310,6 @@ NO_FULL_RING = (
     "all, (e:jam-def2), and V = 0, docs/ERRATA.md E16; the printed statement is checked with "
     "it by thm-3.1b)"
 )
-
-
 JAM_FORM = (
     f"{LINE_FORM}; one instance per jam x[n, m] of the window; life-time and basin as the spec "
     "computes them (spec.lifetime, docs/ERRATA.md E5)"
@@ -445,23 +416,11 @@ def everything(_: Instance) -> bool:
 
 
 OFF_BY_ONE = "off-by-one in a bound"
-
-
 LOOSE = "strict inequality made loose"
-
-
 STRICT = "loose inequality made strict"
-
-
 DROPPED = "one case dropped"
-
-
 ADDED = "one case added"
-
-
 STRONGER = "conclusion strengthened"
-
-
 MOVED = "threshold moved to the next critical density"
 
 
@@ -476,8 +435,6 @@ def ring_enlarged(full: str) -> str:
 
 
 RING_ENLARGED = ring_enlarged("the full ring added (E16)")
-
-
 RING_ENLARGED_HOLES = ring_enlarged("the full ring excluded, the reason in the domain (E16)")
 
 

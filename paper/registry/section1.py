@@ -328,5 +328,4 @@ SENSITIVITY: dict[str, tuple[Callable[[Instance], bool], Variant]] = {
         for r in ("figure", "literal")
     },
 }
-
 CLAIMS = with_sensitivity(CLAIMS, SENSITIVITY)

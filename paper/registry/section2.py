@@ -604,5 +604,4 @@ SENSITIVITY: dict[str, tuple[Callable[[Instance], bool], Variant]] = {
         ),
     ),
 }
-
 CLAIMS = with_sensitivity(CLAIMS, SENSITIVITY)

@@ -413,5 +413,4 @@ SENSITIVITY: dict[str, tuple[Callable[[Instance], bool], Variant]] = {
         ),
     ),
 }
-
 CLAIMS = with_sensitivity(CLAIMS, SENSITIVITY)
