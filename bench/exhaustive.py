@@ -33,15 +33,17 @@ import time
 from fractions import Fraction
 
 import numpy as np
+from blank_traffic.paper import claims
+from blank_traffic.paper.claims import Claim, Domain
+from blank_traffic.paper.registry import section2
 from blank_traffic.search import enumerate as en
 from blank_traffic.search import exhaustive as ex
-from blank_traffic.search import kernels, registry
+from blank_traffic.search import kernels
 from blank_traffic.search import suffix as sx
-from blank_traffic.search.claims import Claim, Domain
 
 #: Theorem 2.1 printed and corrected, by the spec (the registry's predicates)
-printed = registry.theorem_2_1("printed")
-corrected = registry.theorem_2_1("corrected")
+printed = section2.theorem_2_1("printed")
+corrected = section2.theorem_2_1("corrected")
 
 DOMAIN = Domain(("line",), (Fraction(1, 2),), (Fraction(1),), 8, jam_claim=True)
 CLAIMS = {
@@ -53,7 +55,7 @@ CLAIMS = {
         DOMAIN,
         printed,
         ("exhaustive",),
-        batch=ex.theorem_2_1_path("printed"),
+        batch=claims.theorem_2_1_path("printed"),
     ),
     "corrected": Claim(
         "thm-2.1-corrected",
@@ -63,7 +65,7 @@ CLAIMS = {
         DOMAIN,
         corrected,
         ("exhaustive",),
-        batch=ex.theorem_2_1_path("corrected"),
+        batch=claims.theorem_2_1_path("corrected"),
     ),
 }
 

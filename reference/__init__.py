@@ -4,6 +4,6 @@
   in a checkout), checked in under ``vectors/`` and shipped as ``blank_traffic.vectors``.
 - ``conformance``: the checker that runs another implementation as a subprocess speaking
   the JSON-lines protocol of docs/CONFORMANCE.md (``blank-traffic conformance``).
-- ``trace``: docs/TRACEABILITY.md, one row per label of the paper (reference/labels.json),
+- ``trace``: docs/TRACEABILITY.md, one row per label of the paper (paper/labels.json),
   written by ``python tools/traceability.py``.
 """

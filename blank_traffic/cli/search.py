@@ -36,7 +36,7 @@ from blank_traffic.spec import ModelError, positive
 from blank_traffic.spec.limits import COMMAND_MAX_SITE_STEPS
 
 if TYPE_CHECKING:
-    from blank_traffic.search.claims import Claim, Result
+    from blank_traffic.paper.claims import Claim, Result
 
 WIDTH = 100
 
