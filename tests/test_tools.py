@@ -244,3 +244,19 @@ def test_the_document_scripts_refuse_an_unwritable_path(
     out, err = capsys.readouterr()
     assert out == "" and err.count("\n") == 1, err
     assert err.startswith(f"tools/{name}.py: error: --out /nonexistent-folder/x.md"), err
+
+
+def test_the_labels_writer_refuses_an_unreadable_source_before_writing(
+    tool, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``--labels-from`` names the paper's LaTeX source; a missing one is one line, and neither
+    paper/labels.json nor the table is touched."""
+    labels = ROOT / "paper" / "labels.json"
+    before = labels.read_bytes()
+    out_file = tmp_path / "t.md"
+    missing = tmp_path / "no-such.tex"
+    assert tool("traceability").main(["--out", str(out_file), "--labels-from", str(missing)]) == 2
+    out, err = capsys.readouterr()
+    assert out == "" and err.count("\n") == 1, err
+    assert err.startswith(f"tools/traceability.py: error: --labels-from {missing}"), err
+    assert labels.read_bytes() == before and not out_file.exists()

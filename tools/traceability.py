@@ -4,7 +4,7 @@ manifest, the vectors and docs/ERRATA.md of the checkout).
 
   .venv/bin/python tools/traceability.py [--out FILE] [--labels-from TEX]
 
-With ``--labels-from`` the paper's LaTeX source (../shared/paper/blank-2005-hysteresis.tex)
+With ``--labels-from`` the paper's LaTeX source (blank-2005-hysteresis.tex, arXiv:math/0408240)
 first rewrites paper/labels.json, the labels the table is made of.
 
 tests/test_reference_trace.py fails when the checked-in file differs from what this writes.
