@@ -14,7 +14,7 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e '.[dev]'
 	touch $(STAMP)
 
-# The fast tier (every test not marked slow, tests/conftest.py SLOW_FILES), on 2 workers.
+# The fast tier (every test not marked slow, tests/slow/), on 2 workers.
 test: install
 	$(BIN)/python -m pytest -n 2 -m "not slow"
 
@@ -67,7 +67,7 @@ bench: install
 	$(BIN)/python bench/run.py
 
 # docs/figures/: every picture of docs/HYSTERESIS.md with its exact data (about a minute;
-# not part of verify; tests/test_experiments_figures.py checks the data is current)
+# not part of verify; tests/slow/test_experiments_figures.py checks the data is current)
 figures: install
 	$(BIN)/python -m blank_traffic.experiments.figures docs/figures
 

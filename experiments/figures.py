@@ -2,7 +2,7 @@
 
 ``python -m blank_traffic.experiments.figures docs/figures`` (``make figures``) writes
 NAME.json (the data, exact) and NAME.png for every entry of ``FIGURES``; the test
-``tests/test_experiments_figures.py`` checks that the committed JSON equals what the code
+``tests/slow/test_experiments_figures.py`` checks that the committed JSON equals what the code
 produces now.  All figures are small, so the data takes seconds.
 """
 

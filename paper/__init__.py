@@ -15,5 +15,5 @@ paper states, written once, for every layer above to read (docs/DESIGN.md, "Laye
   spec's.
 
 The layer imports only the standard library, ``blank_traffic.spec``,
-``blank_traffic.support`` and itself (tests/test_import_rules.py): it never runs an engine.
+``blank_traffic.support`` and itself (tests/fast/test_import_rules.py): it never runs an engine.
 """

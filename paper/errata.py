@@ -1,9 +1,9 @@
 """The witnesses of docs/ERRATA.md (and the counterexamples of proofs/manifest.json) as
 data: each a configuration in the paper's notation, its a, v and boundary, and the erratum
 it witnesses, in the comment's prefix (``E7.1: ...``).  The conformance vectors carry every
-one of them (reference/vectors.py, tests/test_reference_vectors.py); the worked examples
+one of them (reference/vectors.py, tests/slow/test_reference_vectors.py); the worked examples
 (``paper.examples``) put the paper's stated value beside the spec's for each erratum, and
-tests/test_errata.py replays them."""
+tests/fast/test_errata.py replays them."""
 
 from __future__ import annotations
 

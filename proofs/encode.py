@@ -3,7 +3,7 @@
 A *window of particles* is a list of (site, velocity) pairs in increasing site order,
 sites z3 integers (or ints), velocities z3 reals: the particle representation of a
 configuration on the line whose other sites are holes.  Each function mirrors one spec
-function line by line; tests/test_proofs_encode.py evaluates every encoding at random
+function line by line; tests/fast/test_proofs_encode.py evaluates every encoding at random
 concrete inputs and compares with the spec exactly (Fractions against z3 rationals).
 
 Integer parts are written without ``ToInt``: a velocity known to lie in [-v, v], v a

@@ -6,7 +6,7 @@ such as "-1/2"), ``a`` and ``v`` (strings), ``boundary``, and ``jam`` (``[n, m]`
 claim is about a jam; ``steps`` where the claim is about the orbit up to a time.
 ``replay(check_id, counterexample)`` is True when the spec confirms that the claim of the
 check fails there.  Nothing here uses z3, nor imports a module that does: the spec alone
-decides (tests/test_rules.py replays with z3 blocked).
+decides (tests/fast/test_rules.py replays with z3 blocked).
 """
 
 from __future__ import annotations

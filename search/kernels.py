@@ -2,7 +2,7 @@
 
 Each kernel is an independent encoding of a spec definition, on the integer strings of
 ``search.enumerate`` (``e = x q``, -1 a hole; a = p/q, v = vq/q), and each is tested
-against the spec on every small instance (tests/test_search_exhaustive_kernels.py):
+against the spec on every small instance (tests/slow/test_search_exhaustive_kernels.py):
 
 - ``fill``: the strings of a rank range (the enumeration's unranking);
 - ``jam_counts`` / ``jam_fill``: the jams of each string (e:jam-def1)-(e:jam-def2);

@@ -311,7 +311,7 @@ CLAIMS += (
 )
 
 #: Each claim's sensitivity variant: an off-by-one in its bound, which the quick-tier
-#: sizes refute (tests/test_ring_laws.py shows the first failing size for every a).
+#: sizes refute (tests/slow/test_ring_laws.py shows the first failing size for every a).
 VARIANTS: dict[str, Variant] = {
     "ring-fd": Variant(
         "ring-fd:lower+1",

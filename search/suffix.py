@@ -2,7 +2,7 @@
 ``search.exhaustive`` for the fast path ``theorem_2_1`` on line windows with v = 1, the
 same instances, counts and least counterexample as the fused kernel, from far less work.
 
-Two facts make the work shared (both tested against the spec, tests/test_search_suffix.py):
+Two facts make the work shared (both tested against the spec, tests/fast/test_search_suffix.py):
 
 1. The answer of an instance (window x, jam x[n, m]) depends only on the prefix x[0, m]:
    the life-time moves only the particles up to the jam's leader (``kernels.lifetime``),

@@ -34,7 +34,7 @@ it fails it walks on, so every failure it reports is a prefix it met.
 
 Instances of a layer of L sites are the prefixes of length L (``visit``); ``search.suffix``
 combines them with the right completions of shorter prefixes.  Every answer here is
-tested against the spec (tests/test_search_suffix.py).
+tested against the spec (tests/fast/test_search_suffix.py).
 """
 
 from __future__ import annotations

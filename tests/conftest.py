@@ -25,44 +25,17 @@ if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
     signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
-#: The full tier (``-m slow``): files whose tests start solvers, subprocess command lines,
-#: Dask clusters, conformance adapters or exhaustive runs.  ``make test`` runs the rest
-#: (``-m "not slow"``); ``make verify`` runs both.  A file is listed by its measured cost
-#: (``pytest --durations``), not by what it checks: the fast tier keeps the spec, the
-#: engine, the command line's errors and the paper's examples.
-SLOW_FILES = frozenset(
-    {
-        "test_atomic_writes.py",
-        "test_bare_install.py",
-        "test_campaign.py",
-        "test_cli_reliability.py",
-        "test_conformance_checker.py",
-        "test_conformance_mutants.py",
-        "test_edges_issue17.py",
-        "test_encoding_mutations.py",
-        "test_errata.py",
-        "test_experiments_dask.py",
-        "test_experiments_figures.py",
-        "test_experiments_loop.py",
-        "test_proofs_automata.py",
-        "test_proofs_certificate.py",
-        "test_proofs_encode.py",
-        "test_proofs_replay.py",
-        "test_reference_conformance.py",
-        "test_reference_vectors.py",
-        "test_ring_laws.py",
-        "test_search_dask.py",
-        "test_search_exhaustive_dask.py",
-        "test_search_exhaustive_kernels.py",
-        "test_search_registry.py",
-        "test_search_sensitivity.py",
-    }
-)
+#: The slow tier is the folder tests/slow/ (solvers, subprocess command lines, Dask clusters,
+#: conformance adapters, exhaustive runs, the campaign); tests/fast/ holds the rest.  ``make
+#: test`` runs the fast tier (``-m "not slow"``, which also keeps README.md's doctests);
+#: ``make verify`` runs both.  A file sits where its measured cost puts it (``pytest
+#: --durations``), not by what it checks (tests/README.md).
+SLOW = Path(__file__).resolve().parent / "slow"
 
 
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
     for item in items:
-        if Path(str(item.fspath)).name in SLOW_FILES:
+        if SLOW in Path(str(item.fspath)).resolve().parents:
             item.add_marker(pytest.mark.slow)
 
 

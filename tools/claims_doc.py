@@ -3,7 +3,7 @@
 
   .venv/bin/python tools/claims_doc.py [--out FILE]
 
-tests/test_search_manifest.py fails when the checked-in file differs from what this writes.
+tests/fast/test_search_manifest.py fails when the checked-in file differs from what this writes.
 """
 
 from __future__ import annotations

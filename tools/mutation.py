@@ -49,23 +49,23 @@ TARGETS["all"] = [p for name in ("spec", "impl", "proofs") for p in TARGETS[name
 #: reruns every selected test that reaches its function; the engine tests take a minute).
 TESTS = {
     "spec": [
-        "tests/test_spec_properties.py",
-        "tests/test_paper_examples.py",
-        "tests/test_bad_input.py",
-        "tests/test_impl_errors.py",
-        "tests/test_mutants_spec.py",
+        "tests/fast/test_spec_properties.py",
+        "tests/fast/test_paper_examples.py",
+        "tests/fast/test_bad_input.py",
+        "tests/fast/test_impl_errors.py",
+        "tests/fast/test_mutants_spec.py",
         # the tests that reach spec/constructions.py (the start families), the corrected
         # Theorem 2.1 (basin_corrected) and the limits' messages: without them 537 mutants
         # were "no tests" at b09077e; with them the run at 48557b1 reached every mutant
-        "tests/test_experiments_constructions.py",
-        "tests/test_errata.py",
-        "tests/test_limits.py",
+        "tests/fast/test_experiments_constructions.py",
+        "tests/fast/test_errata.py",
+        "tests/fast/test_limits.py",
     ],
     # test_impl.py's Hypothesis properties take about 4 s a mutant (1856 mutants: two hours
     # on one core); test_mutants_impl.py holds impl against the spec on a fixed table of
     # inputs (both backends, rings, lines, batches, cycles) in about 5 s for all mutants.
-    "impl": ["tests/test_impl_errors.py", "tests/test_mutants_impl.py"],
-    "proofs": ["tests/test_proofs_encode.py", "tests/test_mutants_proofs.py"],
+    "impl": ["tests/fast/test_impl_errors.py", "tests/fast/test_mutants_impl.py"],
+    "proofs": ["tests/fast/test_proofs_encode.py", "tests/fast/test_mutants_proofs.py"],
 }
 TESTS["all"] = sorted({t for name in ("spec", "impl", "proofs") for t in TESTS[name]})
 MAX_EXAMPLES = 25

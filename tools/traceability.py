@@ -7,7 +7,7 @@ manifest, the vectors and docs/ERRATA.md of the checkout).
 With ``--labels-from`` the paper's LaTeX source (blank-2005-hysteresis.tex, arXiv:math/0408240)
 first rewrites paper/labels.json, the labels the table is made of.
 
-tests/test_reference_trace.py fails when the checked-in file differs from what this writes.
+tests/fast/test_reference_trace.py fails when the checked-in file differs from what this writes.
 """
 
 from __future__ import annotations

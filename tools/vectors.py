@@ -5,7 +5,7 @@ kept by hand).
   .venv/bin/python tools/vectors.py [--out DIR]
 
 Deterministic.  The tcIds already published are kept: those of DIR's files when it has
-them all, else those of the checkout's.  tests/test_reference_vectors.py fails when the
+them all, else those of the checkout's.  tests/slow/test_reference_vectors.py fails when the
 checked-in files differ from what this writes.
 """
 

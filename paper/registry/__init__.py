@@ -14,7 +14,7 @@ Finite forms (docs/CLAIMS.md repeats them per claim):
   jams' life-times (``ring_lifetime``: the pair (phase of the eventual cycle, leading site)
   repeats within t0 + P L steps), never from V(x), so Theorem 3.1 (b) is not "V = 1 implies
   V = 1" (issue 18).  (On every v = 1 ring searched it agrees with "some state of the
-  eventual cycle has a jam" and with V(x) < 1: tests/test_search_sensitivity.py.)  A
+  eventual cycle has a jam" and with V(x) < 1: tests/slow/test_search_sensitivity.py.)  A
   space-periodic ultimately jammed configuration is regular (the footnote after
   (e:def-reg-holes)), so Reg(x) = 0 in every ring finite form.
 - The full ring (rho = 1, no hole) has no jam at all (e:jam-def2) and V = 0: Section 3-4 ring

@@ -203,7 +203,7 @@ def cycle(inst: Instance) -> list[Config]:
 def ring_velocity(inst: Instance) -> Fraction:
     """V(x) over the eventual cycle: every particle moves by the integer part of its
     velocity ((e:maps), spec.travel), so V = sum over one period of those parts / (P N);
-    tests/test_search_sensitivity.py holds it equal to spec.time_average_velocity."""
+    tests/slow/test_search_sensitivity.py holds it equal to spec.time_average_velocity."""
     velocity = facts(inst).velocity
     if velocity is None:
         raise ModelError("the ring has no particles; the time average velocity needs one")

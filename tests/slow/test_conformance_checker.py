@@ -284,7 +284,7 @@ def test_bad_numbers_are_one_line_errors(capsys, args: tuple[str, str]) -> None:
 
 @pytest.mark.parametrize("content", ['{"model": "x", "testGr', "{}", "[]", '{"testGroups": [{}]}'])
 def test_broken_vector_files_are_one_line_errors(capsys, tmp_path: Path, content: str) -> None:
-    root = Path(__file__).resolve().parent.parent / "vectors"
+    root = Path(__file__).resolve().parents[2] / "vectors"
     for name in ("ring.json", "line.json", "signed.json"):
         (tmp_path / name).write_bytes((root / name).read_bytes())
     (tmp_path / "line.json").write_text(content)

@@ -15,7 +15,7 @@ from blank_traffic import spec
 from blank_traffic.cli import main
 from blank_traffic.examples import BY_NAME, EXAMPLES, compute, listing, show
 
-ERRATA = (Path(__file__).parent.parent / "docs" / "ERRATA.md").read_text()
+ERRATA = (Path(__file__).resolve().parents[2] / "docs" / "ERRATA.md").read_text()
 
 #: The errata found by the search (E13-E17) and the experiments (E30-E31): their examples.
 NEW = {
@@ -332,7 +332,7 @@ def test_show_an_agreeing_example(capsys: pytest.CaptureFixture[str]) -> None:
 def test_the_readme_session_lists_the_examples_as_they_print() -> None:
     """The README's first session: each example line it shows is a line of the listing, in
     the listing's order, the last erratum example included."""
-    readme = (Path(__file__).parent.parent / "README.md").read_text()
+    readme = (Path(__file__).resolve().parents[2] / "README.md").read_text()
     session = readme.split("$ blank-traffic examples  ", 1)[1].split("\n$ ", 1)[0]
     names = tuple(BY_NAME)
     shown = [line for line in session.splitlines() if line.startswith(names)]

@@ -20,7 +20,7 @@ from blank_traffic.reference.codec import decode_config, encode_config
 
 from blank_traffic import spec
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 VECTORS = ROOT / "vectors"
 
 

@@ -17,7 +17,7 @@ import pytest
 from blank_traffic.reference import conformance as C
 from blank_traffic.reference import vectors as V
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 DOC = ROOT / "docs" / "CONFORMANCE.md"
 
 

@@ -13,7 +13,7 @@ from blank_traffic.reference.vectors import schema
 
 from blank_traffic import spec
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 PAPER = "blank-2005-hysteresis.tex"
 
 

@@ -2,8 +2,8 @@
 the user help lists none of them, their old forms say in one line where they went, and the
 scripts run from any folder with the checkout's paths and the command line's one-line
 errors.  That each writer reproduces its checked-in file is tested beside the file's other
-checks: tests/test_reference_vectors.py, tests/test_reference_trace.py and
-tests/test_search_manifest.py."""
+checks: tests/slow/test_reference_vectors.py, tests/fast/test_reference_trace.py and
+tests/fast/test_search_manifest.py."""
 
 from __future__ import annotations
 
@@ -16,7 +16,7 @@ import pytest
 
 from blank_traffic.cli import EXTENSIONS, build_parser, main, moved
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 TOOLS = ("vectors", "traceability", "claims_doc", "manifest")
 
 #: The options and subcommands that left, by the user help page that had them.

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 from blank_traffic.experiments.figures import FIGURES, stable
 
-FOLDER = Path(__file__).resolve().parent.parent / "docs" / "figures"
+FOLDER = Path(__file__).resolve().parents[2] / "docs" / "figures"
 
 
 @pytest.mark.parametrize("name", sorted(FIGURES))

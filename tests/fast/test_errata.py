@@ -1,5 +1,5 @@
 """Every witness of docs/ERRATA.md, replayed by the spec (E1-E3 are in
-tests/test_paper_examples.py, with Fig. 2)."""
+tests/fast/test_paper_examples.py, with Fig. 2)."""
 
 from __future__ import annotations
 

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 EXTENSIONS = "md|json|py|toml|cff|tex|txt|yml|yaml|sh|cfg|ini"
 #: A path-like token: segments of letters, digits, '_', '.', '-' joined by '/', ending in a
 #: known extension; not part of a URL, an absolute path or an id such as ring.json#1.

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 #: Source directory -> the package it installs as (pyproject.toml package-dir).
 PACKAGES = {
     "blank_traffic": "blank_traffic",

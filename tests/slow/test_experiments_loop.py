@@ -126,7 +126,7 @@ def test_the_headline_loops_meet_the_ring_laws() -> None:
 
     from blank_traffic.experiments.laws import ramp, return_count
 
-    path = Path(__file__).resolve().parent.parent / "docs/hysteresis/maximal-a1_2-L1000.json"
+    path = Path(__file__).resolve().parents[2] / "docs/hysteresis/maximal-a1_2-L1000.json"
     data = json.loads(path.read_text())
     a, length = Fraction(data["a"]), data["length"]
     for lp in data["loops"]:

@@ -7,7 +7,7 @@ exact error messages (docs/DESIGN.md, Errors).  Limits and chunk sizes that bind
 huge inputs (ENGINE_MAX_WORK, ENGINE_QUICK_WORK, CHUNK_WORK) are checked with the module constant
 monkeypatched small, and kernel calls are watched through a wrapped ``kernels``; the
 period search's checkpoint is checked on orbits worked out by hand.
-``make mutation TARGET=impl`` runs this module with tests/test_impl_errors.py: each mutant
+``make mutation TARGET=impl`` runs this module with tests/fast/test_impl_errors.py: each mutant
 reruns it in seconds.
 """
 

@@ -1,4 +1,4 @@
-"""The edges of issue 17 that the campaign (tests/test_campaign.py) counts, each with
+"""The edges of issue 17 that the campaign (tests/slow/test_campaign.py) counts, each with
 its message or result pinned: --from checked by its schema, the scheduler's address, the
 report subcommand, options beside --from, fd's default densities, the constructions at
 their boundary, the strategies' InvalidArgument, spec.lifetime for v < 1, the empty ring,

@@ -13,7 +13,7 @@ import pytest
 
 from blank_traffic.cli import main
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 ADAPTERS = ROOT / "conformance"
 
 

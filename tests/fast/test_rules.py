@@ -17,7 +17,7 @@ from blank_traffic.spec.model import shift, step_unchecked
 
 from blank_traffic import impl, spec
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 HALF, THIRD = Fraction(1, 2), Fraction(1, 3)
 
 

@@ -1,6 +1,6 @@
 """The documented work limits (issue 10): each refusal names the estimate and how to lift
 the limit, and lifting it lets a small valid run through.  The campaign
-(tests/test_campaign.py) holds the calls of the issue; these check the messages."""
+(tests/slow/test_campaign.py) holds the calls of the issue; these check the messages."""
 
 from __future__ import annotations
 
