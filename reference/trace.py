@@ -320,7 +320,9 @@ def test_functions(labels: list[Label]) -> dict[str, set[str]]:
                 first = min([node.lineno, *(d.lineno for d in node.decorator_list)])
                 text = "\n".join(lines[first - 1 : node.end_lineno])
                 for label in citations(text, labels)[0]:
-                    out.setdefault(label, set()).add(f"tests/{path.name}::{node.name}")
+                    out.setdefault(label, set()).add(
+                        f"{path.relative_to(ROOT).as_posix()}::{node.name}"
+                    )
     return out
 
 
