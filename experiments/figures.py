@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 import blank_traffic.spec as spec
+from blank_traffic.paper.figures import FIG2, PERIOD6
 from blank_traffic.spec.constructions import free
 
 from .common import frac
@@ -26,17 +27,14 @@ VOLATILE = ("provenance", "rings_per_second")
 
 def introduction() -> dict[str, Any]:
     """Section 1: the ring 01..1. with a = 1/2, v = 1 (period 2 from the 2nd iterate)."""
-    states = spec.orbit(spec.parse("01..1.", HALF), HALF, 1, 8)
+    states = spec.orbit(spec.parse(PERIOD6[0], HALF), HALF, 1, 8)
     return {"a": "1/2", "v": "1", "rows": [spec.render(s, HALF, " ") for s in states]}
-
-
-FIG2_FIRST = "1 . . . . . -1 . 1 . 0 0 0 . 0 0 . . . . ."
 
 
 def fig2(reading: str) -> dict[str, Any]:
     """Fig. 2 recomputed from its first row by ``spec.signed_step`` under ``reading``
     (docs/ERRATA.md E1-E3); the run stops when a row is not admissible."""
-    particles = spec.parse_signed(FIG2_FIRST, HALF)
+    particles = spec.parse_signed(FIG2[0], HALF)
     rows = [[[site, frac(x)] for site, x in particles]]
     admissible = True
     for _ in range(6):

@@ -7,11 +7,10 @@ from __future__ import annotations
 
 from typing import Any
 
+from blank_traffic.spec.limits import command_limit as work_limit
+from blank_traffic.spec.limits import ring_site_steps as ring_work
 
-def ring_work(length: int, a: Any, v: Any) -> int:
-    """The estimate of one ring: L sites through L + ceil(v/a) steps (a lap, and the
-    acceleration of a particle from rest to v)."""
-    return length * (length + -(-v // a))
+__all__ = ["atlas_work", "check_work", "ring_work", "work_limit"]
 
 
 def check_work(
@@ -22,15 +21,6 @@ def check_work(
     from blank_traffic.spec import limits
 
     limits.refuse_work(need, what, limit, option=option, at_least=at_least)
-
-
-def work_limit(max_work: object) -> int:
-    """``max_work`` of a library call, a whole number >= 1; None: the default of every
-    command's --max-work, ``spec.limits.COMMAND_MAX_SITE_STEPS``."""
-    from blank_traffic.spec.limits import COMMAND_MAX_SITE_STEPS
-    from blank_traffic.spec.params import whole
-
-    return COMMAND_MAX_SITE_STEPS if max_work is None else whole(max_work, "max_work", least=1)
 
 
 def atlas_work(a: Any, v: Any, max_length: int, limit: int) -> int:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .figures import FIG2
+from .figures import FIG2, FIG4_RIGHT, on_the_line
 
 
 @dataclass(frozen=True)
@@ -51,7 +51,13 @@ WITNESSES: tuple[Witness, ...] = (
     Witness("0 . 0", "1", "1", "line", "E6: thm-2.1 counterexample"),
     Witness("0..0", "1/2", "1", "line", "E7.1: x_0 = 0 = 1 - 2a fails the strict <"),
     Witness("0.0", "1/3", "1", "line", "E7.2: (eq:life-time-h) skips its zero at a jump"),
-    Witness(".a...0a", "1/2", "1", "line", "E7.3: Fig. 4, right panel, t = 1, unbracketed"),
+    Witness(
+        on_the_line(FIG4_RIGHT[1]),
+        "1/2",
+        "1",
+        "line",
+        "E7.3: Fig. 4, right panel, t = 1, unbracketed",
+    ),
     Witness("2/3 . 2/3", "1/3", "1", "line", "E7.4: thm-2.1:a<1/2 counterexample"),
     Witness("a.0", "1/2", "1", "line", "E7.1: with <= in (eq:life-cond) this one fails"),
     Witness("0 . a", "1/2", "1", "line", "E7: thm-2.1:a<1 counterexample"),

@@ -29,6 +29,7 @@ from blank_traffic.paper.figures import (
     LINEAR_GROWTH,
     PERIOD6,
     cells,
+    on_the_line,
 )
 from blank_traffic.paper.registry import BY_ID, common, section4
 from blank_traffic.spec import HOLE, Config, ModelError
@@ -248,7 +249,7 @@ EXAMPLES: tuple[Example, ...] = (
         "E7.3: Fig. 4 (right), the row t = 1, against the algorithm",
         "under the dynamics the BA of a jam is transformed to the BA of the remaining part of "
         "this jam.",
-        ".a...0a",
+        on_the_line(FIG4_RIGHT[1]),
         HALF,
         "theorem",
         jam=(5, 6),

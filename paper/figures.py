@@ -54,3 +54,10 @@ LINEAR_GROWTH = "1." * 12 + "0." + "1." * 4
 def cells(row: str) -> str:
     """A Fig. 4 row without its brackets."""
     return row.replace("[", "").replace("]", "")
+
+
+def on_the_line(row: tuple[int, str]) -> str:
+    """A Fig. 4 row as a configuration from site 0: its first site's holes, then its cells
+    without brackets (``FIG4_RIGHT[1]`` is ``.a...0a``)."""
+    first, shown = row
+    return "." * first + cells(shown)

@@ -13,6 +13,11 @@ if TYPE_CHECKING:
 Record = dict[str, Any]
 
 
+#: Each check's solver budget (s) unless told (prove --timeout, tools/manifest.py --timeout);
+#: a check out of time is 'unknown'.
+TIMEOUT = 300.0
+
+
 def run_check(check: Check, timeout: float) -> Record:
     """One check's record; a counterexample is replayed by the spec before it is reported."""
     from .replay import REPLAYS, replay

@@ -307,7 +307,7 @@ def registry_problems(labels: list[Label]) -> dict[str, set[str]]:
 
 
 def test_functions(labels: list[Label]) -> dict[str, set[str]]:
-    """label -> tests (``tests/<file>.py::name``) whose source cites it."""
+    """label -> tests (``tests/fast/<file>.py::name``, ``tests/slow/...``) whose source cites it."""
     out: dict[str, set[str]] = {}
     for path in python_files("tests"):
         if path.name == "test_reference_trace.py":  # it names labels as data, not as checks

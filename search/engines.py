@@ -506,8 +506,7 @@ def search_work(
     if dom.construction is not None or dom.signed:
         return 0
 
-    def cost(size: int, a: Fraction, v: Fraction) -> int:
-        return size * (size + -(-v // a))
+    from blank_traffic.spec.limits import ring_site_steps as cost
 
     if engine == "random":
         return max(examples * cost(sites, a, v) for a in avals for v in vvals)
@@ -545,13 +544,8 @@ def check_search_work(
     """Refuse, before it starts, a search estimated at more than ``max_work`` (default
     ``spec.limits.COMMAND_MAX_SITE_STEPS``) site-steps (``spec.limits.refuse_work``)."""
     from blank_traffic.spec import limits
-    from blank_traffic.spec.params import whole
 
-    limit = (
-        limits.COMMAND_MAX_SITE_STEPS
-        if max_work is None
-        else whole(max_work, "--max-work", least=1)
-    )
+    limit = limits.command_limit(max_work, "--max-work")
     need = search_work(claim, engine, sites, avals, vvals, examples, limit, scheduler)
     limits.refuse_work(
         need,

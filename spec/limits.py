@@ -20,11 +20,15 @@ name for each unit:
 physical memory, 4 GiB where that is unknown).  The library functions that can exceed a
 limit take ``max_memory=`` / ``max_work=`` / ``max_steps=`` to lift it, the commands
 ``--max-work`` / ``--max-memory``; the refusal names the estimate and the parameter.
+Not a limit in this sense: ``search.sensitivity.ANNOTATE_MAX`` (10^5 instances), the size
+up to which a search result's real tests are recounted by the spec; beyond it the result
+says they were not, and nothing is refused.
 """
 
 from __future__ import annotations
 
 import os
+from fractions import Fraction
 
 from .errors import ModelError
 from .params import whole
@@ -122,6 +126,18 @@ def check_work(
             f"{what} would take about {count_text(need)} {unit}, more than the limit of "
             f"{count_text(limit)} ({named}); ask for less, or pass max_work= to lift the limit"
         )
+
+
+def ring_site_steps(length: int, a: Fraction, v: Fraction) -> int:
+    """The site-steps of one ring in every command's estimate: L sites through L + ceil(v/a)
+    steps (a lap, and the acceleration of a particle from rest to v)."""
+    return length * (length + -(-v // a))
+
+
+def command_limit(max_work: object, name: str = "max_work") -> int:
+    """``max_work`` of a command or a library call behind one, a whole number >= 1 named
+    ``name``; None: the default of every command, ``COMMAND_MAX_SITE_STEPS``."""
+    return COMMAND_MAX_SITE_STEPS if max_work is None else whole(max_work, name, least=1)
 
 
 def refuse_work(

@@ -16,11 +16,10 @@ from collections.abc import Sequence
 
 from checkout import run_script
 
-#: Each check's solver budget (s) by default, as blank-traffic prove's.
-TIMEOUT = 300.0
-
 
 def register(parser: argparse.ArgumentParser) -> None:
+    from blank_traffic.proofs.run import TIMEOUT
+
     from blank_traffic.cli.reference import seconds
 
     parser.add_argument(
@@ -41,6 +40,7 @@ def register(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     import sys
 
+    from blank_traffic.proofs.run import TIMEOUT
     from blank_traffic.search import manifest
     from blank_traffic.spec import ModelError
 

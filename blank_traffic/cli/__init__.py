@@ -924,18 +924,30 @@ def run(
 MOVED = {
     ("vectors", "generate"): "python tools/vectors.py",
     ("vectors", "trace"): "python tools/traceability.py",
-    ("prove", "--write-manifest"): "python tools/manifest.py",
     ("prove", "--search-only"): "python tools/manifest.py --search-only",
+    ("prove", "--write-manifest"): "python tools/manifest.py",
     ("search", "--write-claims"): "python tools/claims_doc.py",
 }
 
 
 def moved(arguments: list[str]) -> str | None:
     """The line for an old form of a maintainer command (``MOVED``), naming its script,
-    or None: ``vectors`` by its next word, the options of ``prove`` and ``search`` anywhere."""
-    head, words = arguments[:1], [word.split("=", 1)[0] for word in arguments[1:]]
+    or None: ``vectors`` by its next word, the options of ``prove`` and ``search`` anywhere
+    but as the value of another option (``search X --json --write-claims`` names a file)."""
+    head, raw = arguments[:1], arguments[1:]
+    words = [word.split("=", 1)[0] for word in raw]
     for (command, word), script in MOVED.items():
-        if head == [command] and word in (words[:1] if command == "vectors" else words):
+        if head != [command] or word not in words:
+            continue
+        if command == "vectors":
+            found = words[:1] == [word]
+        else:
+            valued = valued_options(command)
+            found = any(
+                w == word and (i == 0 or "=" in raw[i - 1] or words[i - 1] not in valued)
+                for i, w in enumerate(words)
+            )
+        if found:
             return (
                 f"{command} {word} is a maintainer command now: run {script} in a checkout "
                 "of blank-traffic (tools/README.md)"
@@ -947,6 +959,14 @@ def moved(arguments: list[str]) -> str | None:
             "(tools/README.md); blank-traffic conformance reads the shipped vectors"
         )
     return None
+
+
+def valued_options(command: str) -> set[str]:
+    """The options of a subcommand that take a value (so the next word is that value)."""
+    parser = build_parser(command)
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    actions = sub.choices[command]._actions
+    return {name for action in actions if action.nargs != 0 for name in action.option_strings}
 
 
 def missing_extra(err: ModuleNotFoundError) -> str | None:

@@ -32,7 +32,7 @@ from blank_traffic.spec import ModelError
 if TYPE_CHECKING:
     from blank_traffic.proofs.verdicts import Check
 
-from blank_traffic.proofs.run import Record, run_check
+from blank_traffic.proofs.run import TIMEOUT, Record, run_check
 
 WIDTH = 100
 
@@ -291,9 +291,9 @@ def register(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--timeout",
         type=float,
-        default=300.0,
+        default=TIMEOUT,
         metavar="SECONDS",
-        help="time budget of each check; a check out of time is 'unknown' (default 300)",
+        help=f"time budget of each check; a check out of time is 'unknown' (default {TIMEOUT:g})",
     )
     parser.add_argument("--quiet", action="store_true", help="print only checks that fail")
     parser.add_argument(

@@ -60,14 +60,16 @@ def test_each_example_agrees_with_the_spec_unless_an_erratum_says_why(example) -
     assert all(isinstance(p, str) and isinstance(s, str) for _, p, s in result.facts)
 
 
-def test_printed_rows_are_the_figures() -> None:
-    assert BY_NAME["fig2"].paper_rows == tuple(FIG2)
-    assert compute(BY_NAME["fig2"]).spec_rows == tuple(FIG2)
-    for name, panel in (("fig4-left", FIG4_LEFT), ("fig4-right", FIG4_RIGHT)):
-        e = BY_NAME[name]
-        assert tuple(zip(e.offsets, e.paper_rows, strict=True)) == tuple(panel)
-    intro = compute(BY_NAME["intro-period6"])
-    assert intro.spec_rows == intro.paper_rows == PERIOD6
+def test_the_spec_draws_the_printed_figures() -> None:
+    """The rows as printed (paper.figures) against what the spec computes from each
+    figure's first row: Fig. 2, Fig. 4 (left), the period-6 example; Fig. 4 (right) differs
+    in one row (the next test)."""
+    assert compute(BY_NAME["fig2"]).spec_rows == FIG2
+    left = BY_NAME["fig4-left"]
+    assert tuple(zip(left.offsets, compute(left).spec_rows, strict=True)) == FIG4_LEFT
+    right = compute(BY_NAME["fig4-right"]).spec_rows
+    assert [r for r, (_, p) in zip(right, FIG4_RIGHT, strict=True) if r != p] == ["[.a...0a]"]
+    assert compute(BY_NAME["intro-period6"]).spec_rows == PERIOD6
 
 
 def test_fig4_right_differs_only_in_the_row_of_e7_3() -> None:

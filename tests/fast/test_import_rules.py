@@ -159,17 +159,41 @@ FLOORS = {
 }
 
 
-@pytest.mark.parametrize("floor", sorted(FLOORS))
-def test_the_floors_import_only_what_is_below_them(floor: str) -> None:
+def floor_violations(floor: str, sources: list[tuple[str, Path]]) -> list[str]:
+    """The imports of ``floor``'s modules in ``sources`` that reach above it: a root name
+    counts only for third-party roots (``blank_traffic`` itself is judged by its package)."""
     stdlib = sys.stdlib_module_names
-    for module, path in SOURCES:
+    out = []
+    for module, path in sources:
         if top(module) != floor:
             continue
         for target, _, line in imports(module, path):
             root = target.split(".")[0]
             ok = root in stdlib or top(target) == floor or top(target) in FLOORS[floor]
-            ok = ok or root in FLOORS[floor]
-            assert ok, f"{shown(path)}:{line} imports {target}"
+            ok = ok or (root != "blank_traffic" and root in FLOORS[floor])
+            if not ok:
+                out.append(f"{shown(path)}:{line} imports {target}")
+    return out
+
+
+@pytest.mark.parametrize("floor", sorted(FLOORS))
+def test_the_floors_import_only_what_is_below_them(floor: str) -> None:
+    assert floor_violations(floor, SOURCES) == []
+
+
+def test_the_floor_rule_can_fail(tmp_path: Path) -> None:
+    """The paper importing an engine or the search, even inside a function, is caught."""
+    bad = tmp_path / "registry.py"
+    bad.write_text(
+        "from blank_traffic.spec import HOLE\n"
+        "def f():\n    from blank_traffic.search import exhaustive\n"
+        "    import blank_traffic.impl.units\n"
+    )
+    found = floor_violations("blank_traffic.paper", [("blank_traffic.paper.registry", bad)])
+    assert [v.split(" imports ")[1] for v in found] == [
+        "blank_traffic.search",
+        "blank_traffic.impl.units",
+    ]
 
 
 def test_the_spec_imports_only_the_standard_library_and_itself() -> None:

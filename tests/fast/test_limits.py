@@ -214,7 +214,7 @@ def cli(argv: list[str]) -> tuple[int, str]:
         (["fd", "--length", "6", "--densities", "1/3", "--png", ""], ["--png is empty"]),
     ],
 )
-def test_experiments_and_vectors_refuse_in_one_line(argv: list[str], words: list[str]) -> None:
+def test_experiments_refuse_in_one_line(argv: list[str], words: list[str]) -> None:
     code, err = cli(argv)
     assert code == 2 and len(err.splitlines()) == 1, (code, err)
     for word in words:

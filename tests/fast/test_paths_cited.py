@@ -56,6 +56,7 @@ def sources() -> list[tuple[Path, str]]:
     """(file, text) of every place a citation may stand (read once per process)."""
     out = [(p, p.read_text()) for p in FILES if p.suffix == ".md" and p.parent == ROOT]
     out += [(p, p.read_text()) for p in FILES if p.suffix == ".md" and p.parent == ROOT / "docs"]
+    out += [(p, p.read_text()) for p in FILES if p.name == "README.md" and p.parent != ROOT]
     for p in FILES:
         if p.suffix == ".py":
             out += [(p, doc) for doc in docstrings(p)]

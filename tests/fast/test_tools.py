@@ -50,7 +50,8 @@ OLD_FORMS = [
     (["prove", "--write-manifest"], "python tools/manifest.py in a checkout"),
     (["prove", "--timeout", "60", "--write-manifest"], "python tools/manifest.py in"),
     (["prove", "--search-only"], "python tools/manifest.py --search-only in a checkout"),
-    (["prove", "--write-manifest", "--search-only"], "python tools/manifest.py"),
+    (["prove", "--write-manifest", "--search-only"], "python tools/manifest.py --search-only"),
+    (["search", "thm-2.1", "--json", "x.json", "--write-claims", "C.md"], "tools/claims_doc.py"),
     (["search", "--write-claims", "docs/CLAIMS.md"], "python tools/claims_doc.py in a checkout"),
     (["search", "--write-claims=CLAIMS.md"], "python tools/claims_doc.py in a checkout"),
 ]
@@ -79,6 +80,8 @@ def test_an_old_form_names_its_script_in_one_line(
         ["prove", "--list"],
         ["prove", "thm-2.1", "--json", "out.json"],
         ["search", "thm-2.1", "--json", "--write-claims.json"],  # a value, not the option
+        ["search", "thm-2.1", "--json", "--write-claims"],  # a file named --write-claims
+        ["prove", "thm-2.1", "--json", "--search-only"],
         ["conformance", "--", "vectors", "generate"],
         ["simulate", "vectors", "--a", "1/2"],
         ["examples", "vectors"],
