@@ -994,3 +994,29 @@ def test_exact_numbers_and_their_refusals() -> None:
         "x: expected a number or a string such as '1/3', got [1]"
     )
     assert message(lambda: spec.positive("x", "a")) == bad("x", "a", spec.to_fraction)
+
+
+def test_the_refusals_of_the_work_limit_seed_length_and_start() -> None:
+    """Survivors of the 22 Dec fast-tier mutation run of spec/constructions.py, spec/jams.py
+    and spec/limits.py: the default hint, the seed's name and bound, the longest ring, the
+    start's a by name, and a jam with v < 1 checked before its answer."""
+    assert message(lambda: limits.refuse_work(11, "x", 10)) == (
+        "x is estimated at 11 site-steps, more than --max-work 10; ask for less, or pass a "
+        "larger --max-work"
+    )
+    assert message(lambda: c.random(F(1, 2), 4, -1)) == "seed must be a whole number >= 0, got -1"
+    assert c.random(F(1, 2), 4, 0).count(HOLE) == 2
+    assert c.check_length(c.MAX_LENGTH) == c.MAX_LENGTH
+    assert message(lambda: c.check_length(c.MAX_LENGTH + 1)) == (
+        f"length {c.MAX_LENGTH + 1}: a spec configuration of more than {c.MAX_LENGTH} sites "
+        "does not fit in memory; use a shorter ring"
+    )
+    assert message(lambda: c.start("free", F(1, 2), 4, "x")).startswith("a: cannot read 'x'")
+    from blank_traffic.spec.jams import lifetime
+
+    x = parse(".0.", F(1, 2))
+    assert lifetime(x, 1, 1, F(1, 2), F(1, 2)) is None  # v < 1: nothing moves, J lives for ever
+    assert lifetime(x, 1, 1, F(1, 2), F(1, 2), horizon=3) is None
+    assert message(lambda: lifetime(x, 1, 1, F(1, 2), F(1, 2), horizon=-1)) == (
+        "horizon must be a whole number >= 0, got -1"
+    )
