@@ -1020,3 +1020,13 @@ def test_the_refusals_of_the_work_limit_seed_length_and_start() -> None:
     assert message(lambda: lifetime(x, 1, 1, F(1, 2), F(1, 2), horizon=-1)) == (
         "horizon must be a whole number >= 0, got -1"
     )
+
+
+def test_every_commands_work_limit_is_resolved_in_one_place() -> None:
+    """spec.limits.command_limit: None is the default of every command, a whole number >= 1
+    is taken as it is, anything else is refused by the name it was given."""
+    assert limits.command_limit(None) == limits.COMMAND_MAX_SITE_STEPS == 10**10
+    assert limits.command_limit(1) == 1 and limits.command_limit(10**20) == 10**20
+    assert message(lambda: limits.command_limit(0)) == "max_work must be a whole number >= 1, got 0"
+    assert message(lambda: limits.command_limit(0, "--max-work")).startswith("--max-work must be")
+    assert limits.ring_site_steps(10, F(1, 3), F(2)) == 10 * (10 + 6)
