@@ -1247,3 +1247,30 @@ def test_same_velocities_other_gaps_are_other_states(backend: str) -> None:
     assert orbit[1] not in {orbit[0][k:] + orbit[0][:k] for k in range(4)}
     assert orbit[3] == orbit[2][-1:] + orbit[2][:-1]
     assert tuple(impl.Ring.from_config(x, 1, 1, backend=backend).cycle()) == (2, 1, 1, 2, 2)
+
+
+def test_ring_codes_read_the_ring_from_each_particle() -> None:
+    """Ring.codes: (gap ahead) (vq + 1) + velocity in units 1/q, one per particle; a rotated
+    ring gives a cyclic shift (the period search's test of equality up to rotation)."""
+    half = F(1, 2)
+    ring = impl.Ring.from_config(spec.parse("01..1.", half), half, 1)
+    # particles at 0, 1, 4 with velocities 0, 1, 1 (2/q with q = 2, vq = 2); gaps 1, 3, 2
+    assert ring.codes().tolist() == [1 * 3 + 0, 3 * 3 + 2, 2 * 3 + 2]
+    turned = impl.Ring.from_config(spec.parse("1.01..", half), half, 1)
+    assert turned.codes().tolist() == [8, 3, 11]
+
+
+def test_the_lazy_package_loads_each_name_once_and_lists_them() -> None:
+    """impl/__init__ (PEP 562): a public name is loaded from its module on first use and
+    kept; an unknown one is an AttributeError; dir() lists every public name."""
+    import importlib
+
+    assert impl.Ring is importlib.import_module("blank_traffic.impl.state").Ring
+    assert impl.batch_run is importlib.import_module("blank_traffic.impl.batch").batch_run
+    assert vars(impl)["Ring"] is impl.Ring  # kept after the first use
+    with pytest.raises(AttributeError) as err:
+        impl.no_such_name  # noqa: B018
+    assert str(err.value) == "module 'blank_traffic.impl' has no attribute 'no_such_name'"
+    listed = dir(impl)
+    assert listed == sorted(listed) and set(impl.__all__) <= set(listed)
+    assert "__getattr__" in listed  # the module's own names too
