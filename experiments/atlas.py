@@ -209,17 +209,18 @@ def atlas_experiment(
     """The atlas as JSON-ready data (every V exact).  Refused before it starts beyond
     ``max_work`` estimated site-steps (``work.atlas_work``; default
     ``spec.limits.COMMAND_MAX_SITE_STEPS``, the default of ``atlas --max-work``)."""
+    from blank_traffic.spec.limits import command_limit, refuse_work
     from blank_traffic.support.output import provenance
     from blank_traffic.support.sweep import sweep
 
-    from .work import atlas_work, check_work, work_limit
+    from .work import atlas_work
 
     acc, vmax = parameters(a, v)
     check_atlas(acc, vmax, max_length)
     max_length = int(max_length)
-    limit = work_limit(max_work)
+    limit = command_limit(max_work)
     need = atlas_work(acc, vmax, max_length, limit)
-    check_work(need, f"atlas up to {max_length} sites", limit, at_least=True, option="max_work")
+    refuse_work(need, f"atlas up to {max_length} sites", limit, at_least=True, option="max_work")
     _, q, _, _ = units(acc, vmax)
     jobs: list[Job] = []
     for length in range(1, max_length + 1):

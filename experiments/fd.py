@@ -171,8 +171,8 @@ def fundamental_diagram_experiment(
     max_work: int | None = None,
 ) -> dict[str, Any]:
     """The whole diagram as JSON-ready data (every number exact, "p/q").  Refused before
-    it starts beyond ``max_work`` estimated site-steps (``work.ring_work`` a ring; default
-    ``spec.limits.COMMAND_MAX_SITE_STEPS``, the default of ``fd --max-work``)."""
+    it starts beyond ``max_work`` estimated site-steps (``spec.limits.ring_site_steps`` a
+    ring; default ``spec.limits.COMMAND_MAX_SITE_STEPS``, the default of ``fd --max-work``)."""
     from blank_traffic.spec.params import whole
     from blank_traffic.support.output import provenance
     from blank_traffic.support.sweep import sweep
@@ -189,12 +189,12 @@ def fundamental_diagram_experiment(
     if isinstance(starts, str) or not isinstance(starts, (list, tuple)) or not starts:
         raise ModelError(f"starts must be a nonempty list of {', '.join(FAMILIES)}")
     starts = check_starts(",".join(str(s) for s in starts), vmax)
-    from .work import check_work, ring_work, work_limit
+    from blank_traffic.spec.limits import command_limit, refuse_work, ring_site_steps
 
-    limit = work_limit(max_work)
+    limit = command_limit(max_work)
     rings = len(densities) * sum(seeds if s in RANDOM_FAMILIES else 1 for s in starts)
-    need = rings * ring_work(length, acc, vmax)
-    check_work(need, f"fd: {rings} rings", limit, option="max_work")
+    need = rings * ring_site_steps(length, acc, vmax)
+    refuse_work(need, f"fd: {rings} rings", limit, option="max_work")
     jobs, skipped = jobs_for(acc, vmax, length, densities, starts, seeds, seed0)
     points = sweep(point, jobs, scheduler, label="fd")
     return {

@@ -266,23 +266,23 @@ def hysteresis_experiment(
     max_work: int | None = None,
 ) -> dict[str, Any]:
     """The loops as JSON-ready data: one loop per seed (one for gentle).  Refused before
-    it starts beyond ``max_work`` estimated site-steps (``work.ring_work`` for each of the
-    2 L - 3 rings of a loop; default ``spec.limits.COMMAND_MAX_SITE_STEPS``, the default of
-    ``hysteresis --max-work``)."""
+    it starts beyond ``max_work`` estimated site-steps (``spec.limits.ring_site_steps`` for
+    each of the 2 L - 3 rings of a loop; default ``spec.limits.COMMAND_MAX_SITE_STEPS``, the
+    default of ``hysteresis --max-work``)."""
+    from blank_traffic.spec.limits import command_limit, refuse_work, ring_site_steps
     from blank_traffic.support.output import provenance
     from blank_traffic.support.sweep import sweep
 
     from .common import check_length, check_seeds
-    from .work import check_work, ring_work, work_limit
 
     acc, vmax = parameters(a, v)
     check_protocol(protocol)
     length = check_length(length, 3, "--length (at least 3 for a loop up and down)")
     runs = check_seeds(seeds) if protocol == "random" else check_seeds(seeds)[:1]
-    limit = work_limit(max_work)
+    limit = command_limit(max_work)
     rings = len(runs) * (2 * length - 3)
-    need = rings * ring_work(length, acc, vmax)
-    check_work(need, f"{len(runs)} loops", limit, option="max_work")
+    need = rings * ring_site_steps(length, acc, vmax)
+    refuse_work(need, f"{len(runs)} loops", limit, option="max_work")
     jobs: list[Job] = [(frac(acc), frac(vmax), length, protocol, s) for s in runs]
     loops = sweep(loop, jobs, scheduler, label="hysteresis")
     return {

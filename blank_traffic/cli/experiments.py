@@ -9,9 +9,9 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from blank_traffic.experiments.work import atlas_work, check_work, ring_work
+from blank_traffic.experiments.work import atlas_work
 from blank_traffic.spec import ModelError
-from blank_traffic.spec.limits import COMMAND_MAX_SITE_STEPS
+from blank_traffic.spec.limits import COMMAND_MAX_SITE_STEPS, refuse_work, ring_site_steps
 
 
 def add_outputs(parser: argparse.ArgumentParser, name: str) -> None:
@@ -173,7 +173,7 @@ def cmd_fd(args: argparse.Namespace) -> int:
             densities = parse_densities(args.densities)
         starts = check_starts(args.starts, v)
         rings = len(densities) * sum(args.seeds if s in RANDOM_FAMILIES else 1 for s in starts)
-        check_work(rings * ring_work(args.length, a, v), f"fd: {rings} rings", args.max_work)
+        refuse_work(rings * ring_site_steps(args.length, a, v), f"fd: {rings} rings", args.max_work)
         for rho in densities:
             ring_count(rho, args.length)
         data = fundamental_diagram_experiment(
@@ -269,8 +269,10 @@ def cmd_hysteresis(args: argparse.Namespace) -> int:
             raise ModelError(f"--length must be at least 3 for a loop, got {args.length}")
         loops = args.seeds if protocol == "random" else 1
         rings = loops * (2 * args.length - 3)  # up to L - 1 particles and back to one
-        need = rings * ring_work(args.length, a, v)
-        check_work(need, f"hysteresis: {loops} loops of {2 * args.length - 3} rings", args.max_work)
+        need = rings * ring_site_steps(args.length, a, v)
+        refuse_work(
+            need, f"hysteresis: {loops} loops of {2 * args.length - 3} rings", args.max_work
+        )
         seeds = [args.seed + k for k in range(loops)]
         data = hysteresis_experiment(
             a, v, args.length, protocol, seeds, args.scheduler, max_work=args.max_work
@@ -342,7 +344,7 @@ def cmd_atlas(args: argparse.Namespace) -> int:
         if args.max_length <= 62:  # base^max_length is cheap here: the hard limits first
             check_atlas(a, v, args.max_length)
         need = atlas_work(a, v, args.max_length, args.max_work)
-        check_work(need, f"atlas up to {args.max_length} sites", args.max_work, at_least=True)
+        refuse_work(need, f"atlas up to {args.max_length} sites", args.max_work, at_least=True)
         check_atlas(a, v, args.max_length)
         data = atlas_experiment(a, v, args.max_length, args.scheduler, max_work=args.max_work)
     write_outputs(args, data, plot.atlas_figure)
