@@ -19,7 +19,6 @@ from blank_traffic.spec import ModelError
 from blank_traffic.cli import main
 
 MODULE = """
-import random
 import sys
 import time
 from fractions import Fraction as F
@@ -57,8 +56,16 @@ def sleeps(inst):
     return True
 
 
+SEEN = set()
+
+
 def flaky(inst):
-    return random.random() < 0.7
+    # fails the first time it meets an instance and holds when asked again (state kept
+    # between calls): what a random claim does, but every time
+    if repr(inst) in SEEN:
+        return True
+    SEEN.add(repr(inst))
+    return False
 
 
 def two_args(inst, other):
